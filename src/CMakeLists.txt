@@ -29,7 +29,8 @@ add_library(talus_lib STATIC
   run/probes.cpp
   run/run_driver.cpp
   post/measure.cpp
-  post/vtk_export.cpp)
+  post/vtk_export.cpp
+  post/slope_stability.cpp)
 target_include_directories(talus_lib PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(talus_lib PUBLIC talus_core ${HDF5_C_LIBRARIES})
 foreach(mod IN LISTS TALUS_MODULES)
@@ -39,3 +40,7 @@ endforeach()
 add_executable(talus app/main.cpp app/args.cpp)
 target_link_libraries(talus PRIVATE talus_lib)
 set_target_properties(talus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `talus fos` reads the <soil> element with the soil module's parser when the module is built.
+if("soil" IN_LIST TALUS_MODULES)
+  target_compile_definitions(talus PRIVATE TALUS_HAVE_SOIL=1)
+endif()
