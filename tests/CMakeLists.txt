@@ -31,6 +31,10 @@ talus_gtest(verification_tests verification
   verification/test_hydrostatic.cpp
   verification/test_pipeline.cpp
   verification/test_geostatic.cpp)
+if("soil" IN_LIST TALUS_MODULES)
+  # talus fos on soil cases: Griffiths & Lane (1999) Example 1 and two 45 deg slopes, the CLI.
+  target_sources(verification_tests PRIVATE verification/test_slope_stability.cpp)
+endif()
 
 talus_gtest(validation_tests validation
   validation/test_dambreak.cpp)

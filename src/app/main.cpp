@@ -2,6 +2,8 @@
 // parse arguments, call, map errors to exit codes (0 success, 2 bad input, 1 run failure).
 #include <omp.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -17,8 +19,12 @@
 #include "io/case_file.hpp"
 #include "io/snapshot.hpp"
 #include "post/measure.hpp"
+#include "post/slope_stability.hpp"
 #include "post/vtk_export.hpp"
 #include "run/run_driver.hpp"
+#ifdef TALUS_HAVE_SOIL
+#include "soil/soil_params.hpp"
+#endif
 
 #ifndef TALUS_VERSION
 #define TALUS_VERSION "dev"
@@ -87,6 +93,23 @@ const char* kVtkHelp =
     "Writes one VTK unstructured grid per snapshot, VTKDIR/part_NNNN.vtu (default VTKDIR is\n"
     "OUTDIR/vtk), with fields vel, rho, p, mass, id, mat and group (0 = solid particles), and\n"
     "VTKDIR/parts.pvd, which ParaView opens as a time series.\n";
+
+const char* kFosHelp =
+    "usage: talus fos CASE.xml [--srf F] [--nslices N] [--json FILE.json]\n"
+    "\n"
+    "Limit-equilibrium factor of safety of the soil slope of a 2D case: Bishop's simplified\n"
+    "method of slices on circular slip surfaces, plane strain, dry soil (no pore pressure).\n"
+    "The ground surface is taken from the soil's particles (what gencase would generate: the\n"
+    "top of each lattice column), the rigid base is the lowest level of the soil, c and phi\n"
+    "come from <soil> and the unit weight is rho |g|. Circles must cut the ground surface at\n"
+    "both ends and stay above the base; a grid of centres and radii, then a pattern search,\n"
+    "finds the critical one. Prints the FoS, the critical circle (centre, radius, entry and\n"
+    "exit points) and the number of circles tried. See docs/slope-stability.md.\n"
+    "\n"
+    "  --srf F          strength reduction: divide c and tan(phi) by F (default 1)\n"
+    "  --nslices N      slices per circle (default 100)\n"
+    "  --json FILE      write the result, the inputs, the ground profile, the slip arc and the\n"
+    "                   slide mass as JSON (tools/plot_fos.py draws it)\n";
 
 bool wants_help(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
@@ -213,6 +236,165 @@ int cmd_vtk(int argc, char** argv) {
   return 0;
 }
 
+// Numbers for the JSON output: finite, round-trip precision.
+std::string jnum(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::string jstr(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", ch);
+      o += b;
+      continue;
+    }
+    o += ch;
+  }
+  return o + "\"";
+}
+
+std::string jpoints(const std::vector<Eigen::Vector2d>& pts) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    o += (i ? ", [" : "[") + jnum(pts[i].x()) + ", " + jnum(pts[i].y()) + "]";
+  return o + "]";
+}
+
+std::string jarray(const std::vector<double>& v) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + jnum(v[i]);
+  return o + "]";
+}
+
+int cmd_fos(int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Args a(argc, argv, 2, {}, {"srf", "nslices", "json"});
+  need_positional(a, 1, "talus fos CASE.xml");
+  const std::string xml = a.positional()[0];
+  const double srf = a.num("srf", 1.0);
+  if (!(srf > 0)) throw InputError("option --srf: must be positive");
+  FosSearchOptions opt;
+  opt.nslices = static_cast<int>(a.integer("nslices", 100, 4, 100000));
+  const std::string json = a.str("json");
+  if (a.has("json") && json.empty()) throw InputError("option --json: needs a file name");
+
+  const CaseDef cd = read_case_file(xml);
+  if (cd.constants.dim != 2)
+    throw InputError(xml + ": talus fos analyses 2D (plane-strain) cases, this case has dim=3");
+  int soil = -1;
+  for (std::size_t m = 0; m < cd.materials.size(); ++m)
+    if (cd.materials[m].tag == "soil") soil = static_cast<int>(m);
+  if (soil < 0)
+    throw InputError(xml + ": the case has no <soil> material (talus fos needs its c, phi and rho)");
+  const MaterialDef& md = cd.materials[soil];
+#ifdef TALUS_HAVE_SOIL
+  const SoilParams sp = parse_soil(md.xml(), cd.constants);
+  const double c = sp.c, phi = sp.phi, rho = sp.rho;
+#else
+  (void)md;
+  double c = 0, phi = 0, rho = 0;
+  throw InputError(xml + ": this build has no soil module (TALUS_MODULES), so no <soil> to analyse");
+#endif
+  const Eigen::Vector3d g = cd.constants.gravity;
+  if (!(g.x() == 0 && g.y() < 0))
+    throw InputError(xml + ": talus fos needs gravity along -y, the case has gravity (" +
+                     jnum(g.x()) + ", " + jnum(g.y()) + ")");
+  const double gamma = rho * g.norm();
+
+  const GeneratedParticles gp = generate_particles(cd);
+  std::vector<Eigen::Vector2d> pts;
+  for (std::size_t i = 0; i < gp.size(); ++i)
+    if (gp.mat[i] == soil) pts.emplace_back(gp.pos[i].x(), gp.pos[i].y());
+  const double dp = cd.constants.dp;
+  double spread = 0;
+  SlopeProfile prof;
+  try {
+    prof = profile_from_particles(pts, dp, &spread);
+  } catch (const InputError& e) {
+    throw InputError(md.xml().where() + ": " + e.what());
+  }
+  const double c_used = c / srf, phi_used = std::atan(std::tan(phi) / srf);
+  const FosSearchResult r = search_critical_circle(prof, c_used, phi_used, gamma, opt);
+  if (!r.found)
+    throw InputError(xml + ": no slip circle cuts the ground surface twice and stays above the "
+                     "base with a driving moment (is the ground flat?)");
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rad2deg = 180.0 / M_PI;
+  const Eigen::Vector2d en = r.best.entry(), ex = r.best.exit();
+
+  std::printf("case '%s', soil '%s': c = %g Pa, phi = %g deg, gamma = %g N/m^3 (rho %g kg/m^3, |g| %g m/s^2)\n",
+              cd.name.c_str(), md.name.c_str(), c, phi * rad2deg, gamma, rho, g.norm());
+  if (srf != 1)
+    std::printf("strength reduction srf = %g: c = %g Pa, phi = %g deg\n", srf, c_used,
+                phi_used * rad2deg);
+  std::printf("ground: soil from x = %g to %g m, slope height %g m, rigid base at y = %g m\n",
+              prof.x0(), prof.x1(), prof.height(), prof.y_base);
+  if (spread > 0.5 * dp)
+    std::printf("warning: the soil's base is not flat (column bases over %g m): circles are only "
+                "kept above its lowest level y = %g m\n", spread, prof.y_base);
+  std::printf("FoS = %.4f (Bishop simplified, %d slices)\n", r.best.fos, opt.nslices);
+  std::printf("critical circle: centre (%.3f, %.3f) m, radius %.3f m\n", r.circle.xc, r.circle.yc,
+              r.circle.r);
+  std::printf("entry x = %.3f m (y = %.3f), exit x = %.3f m (y = %.3f)\n", en.x(), en.y(), ex.x(),
+              ex.y());
+  std::printf("circles tried: %ld (%ld admissible), %.2f s\n", r.tried, r.admissible, secs);
+
+  if (!json.empty()) {
+    const auto arc = slip_arc_points(r.circle, r.best, 180);
+    const auto mass = slide_mass_polygon(prof, r.circle, r.best, 180);
+    std::string o = "{\n";
+    o += "  \"format\": \"talus-fos\",\n  \"format_version\": 1,\n";
+    o += "  \"case\": " + jstr(xml) + ",\n  \"name\": " + jstr(cd.name) + ",\n";
+    o += "  \"method\": \"bishop-simplified\",\n";
+    o += "  \"base\": \"rigid, circles below it rejected\",\n";
+    o += "  \"inputs\": {\"soil\": " + jstr(md.name) + ", \"c\": " + jnum(c) +
+         ", \"phi_deg\": " + jnum(phi * rad2deg) + ", \"rho\": " + jnum(rho) +
+         ", \"g\": " + jnum(g.norm()) + ", \"gamma\": " + jnum(gamma) +
+         ", \"srf\": " + jnum(srf) + ", \"c_used\": " + jnum(c_used) +
+         ", \"phi_used_deg\": " + jnum(phi_used * rad2deg) +
+         ", \"nslices\": " + std::to_string(opt.nslices) + ", \"dp\": " + jnum(dp) + "},\n";
+    o += "  \"fos\": " + jnum(r.best.fos) + ",\n";
+    o += "  \"circle\": {\"xc\": " + jnum(r.circle.xc) + ", \"yc\": " + jnum(r.circle.yc) +
+         ", \"r\": " + jnum(r.circle.r) + "},\n";
+    o += "  \"entry\": [" + jnum(en.x()) + ", " + jnum(en.y()) + "],\n";
+    o += "  \"exit\": [" + jnum(ex.x()) + ", " + jnum(ex.y()) + "],\n";
+    o += "  \"direction\": " + std::to_string(r.best.dir) + ",\n";
+    o += "  \"weight\": " + jnum(r.best.weight) + ",\n";
+    o += "  \"min_m_alpha\": " + jnum(r.best.min_malpha) + ",\n";
+    o += "  \"iterations\": " + std::to_string(r.best.iterations) + ",\n";
+    o += "  \"circles_tried\": " + std::to_string(r.tried) + ",\n";
+    o += "  \"circles_admissible\": " + std::to_string(r.admissible) + ",\n";
+    o += "  \"grid\": {\"x\": [" + jnum(r.grid_x0) + ", " + jnum(r.grid_x1) + "], \"y\": [" +
+         jnum(r.grid_y0) + ", " + jnum(r.grid_y1) + "], \"nx\": " + std::to_string(opt.grid_x) +
+         ", \"ny\": " + std::to_string(opt.grid_y) + ", \"nr\": " + std::to_string(opt.grid_r) +
+         "},\n";
+    o += "  \"runtime_s\": " + jnum(secs) + ",\n";
+    o += "  \"profile\": {\"y_base\": " + jnum(prof.y_base) + ", \"base_spread\": " + jnum(spread) +
+         ",\n    \"x\": " + jarray(prof.x) + ",\n    \"y\": " + jarray(prof.y) + "},\n";
+    o += "  \"arc\": " + jpoints(arc) + ",\n";
+    o += "  \"slide_mass\": " + jpoints(mass) + "\n}\n";
+    {
+      std::ofstream out(json + ".tmp");
+      if (!out) throw RunError(json + ": cannot write");
+      out << o;
+      out.close();
+      if (!out) throw RunError(json + ": write failed");
+    }
+    std::error_code ec;
+    fs::rename(json + ".tmp", json, ec);
+    if (ec) throw RunError(json + ": cannot write (" + ec.message() + ")");
+    std::printf("wrote %s\n", json.c_str());
+  }
+  return 0;
+}
+
 int cmd_modules() {
   const Registry& r = Registry::instance();
   std::printf("modules:");
@@ -255,6 +437,10 @@ int main(int argc, char** argv) {
     if (cmd == "vtk") {
       if (wants_help(argc, argv)) return std::fputs(kVtkHelp, stdout), 0;
       return cmd_vtk(argc, argv);
+    }
+    if (cmd == "fos") {
+      if (wants_help(argc, argv)) return std::fputs(kFosHelp, stdout), 0;
+      return cmd_fos(argc, argv);
     }
     if (cmd == "modules") return cmd_modules();
     std::fprintf(stderr, "talus: unknown command '%s' (try talus --help)\n", cmd.c_str());
