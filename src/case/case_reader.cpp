@@ -182,7 +182,7 @@ void read_execution(const XmlElem& e, Execution& ex) {
 void read_probes(const XmlElem& e, CaseDef& cd) {
   const int D = cd.constants.dim;
   cd.execution.probe_every = e.num_in("every", 0.0, 0, kInf);
-  e.only_children({"point", "material", "front"});
+  e.only_children({"point", "material", "front", "energy"});
   e.finish();
   std::set<std::string> names;
   for (const XmlElem& c : e.children()) {
@@ -208,6 +208,11 @@ void read_probes(const XmlElem& e, CaseDef& cd) {
       p.kind = ProbeKind::Material;
       p.pos = to3(c.vec("pos", D));
       p.radius = c.num_in("radius", cd.constants.h(), 0, kInf, true);
+    } else if (c.tag() == "energy") {
+      p.kind = ProbeKind::Energy;
+      p.material = c.has("material") ? material_ref(c, cd, c.str("material")) : -1;
+      if (p.material >= 0 && cd.materials[p.material].kind != MaterialKind::Continuum)
+        c.fail("an energy probe sums a continuum material (fluid, soil)");
     } else {
       p.kind = ProbeKind::Front;
       p.material = c.has("material") ? material_ref(c, cd, c.str("material")) : -1;

@@ -1,5 +1,6 @@
 #include "run/probes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -63,6 +64,8 @@ std::string ProbeSet<D>::header() const {
       for (int a = 0; a < D; ++a) o << "," << n << ".u" << axis_name(a);
       o << "," << n << ".R";
       for (int a = 0; a < D; ++a) o << "," << n << ".v" << axis_name(a);
+    } else if (d.kind == ProbeKind::Energy) {
+      o << "," << n << ".ke," << n << ".vmax," << n << ".umax";
     } else {
       o << "," << n;
     }
@@ -130,6 +133,27 @@ std::string ProbeSet<D>::sample(Simulation<D>& sim) {
         put(o, u.norm());
         for (int a = 0; a < D; ++a) put(o, vs[a]);
       }
+    } else if (d.kind == ProbeKind::Energy) {
+      // Kinetic energy sum m v^2 / 2 (J; J per metre of depth in 2D), the largest speed and
+      // the largest displacement since t = 0 (groups that keep one, "disp": soil).
+      double ke = 0, vmax = 0, umax = 0;
+      bool has_disp = false;
+      for (auto& m : sim.modules) {
+        ParticleSet<D>* g = m->group();
+        if (!g) continue;
+        const auto* disp = g->template find<Vec<D>>("disp");
+        has_disp = has_disp || disp != nullptr;
+        for (std::size_t i = 0; i < g->size(); ++i) {
+          if (d.material >= 0 && g->mat()[i] != d.material) continue;
+          const double v2 = g->vel()[i].squaredNorm();
+          ke += 0.5 * g->mass()[i] * v2;
+          vmax = std::max(vmax, v2);
+          if (disp) umax = std::max(umax, (*disp)[i].squaredNorm());
+        }
+      }
+      put(o, ke);
+      put(o, std::sqrt(vmax));
+      put(o, has_disp ? std::sqrt(umax) : nan);
     } else {
       double best = nan;
       for (auto& m : sim.modules) {
