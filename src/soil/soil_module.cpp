@@ -105,7 +105,9 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     if (sim.materials[m].module == name()) mat = static_cast<int>(m);
   if (mat < 0) throw InputError("soil/drucker-prager: no <soil> material in the case");
   p_ = parse_soil(sim.materials[mat].xml(), sim.constants);
-  dp_ = p_.dp();
+  // The geostatic start is checked against the strength at t = 0.
+  srf_now_ = 0;
+  select_strength(0.0);
   el_ = p_.moduli();
   cp_ = p_.p_wave_speed();
   // Default artificial-stress exponent n = W(0)/W(dp) (Bui 2008: 2.55 for the cubic spline at
@@ -183,6 +185,17 @@ void SoilModule<D>::log_config(std::ostream& os) const {
      << "; particles outside the cone at t = 0: " << outside_cone_at_start_ << "\n"
      << "  velocity damping xi = " << p_.damping
      << (p_.damping > 0 ? " until t = " + std::to_string(p_.damping_until) + " s" : " (off)") << "\n"
+     << "  strength reduction SRF = " << p_.srf;
+  if (p_.srf < 1)
+    os << " from t = 0";
+  else if (p_.srf > 1)
+    os << " from t = " << p_.srf_from << " s";
+  if (p_.srf != 1)
+    os << ": c = " << p_.c / p_.srf << " Pa, phi = "
+       << std::atan(std::tan(p_.phi) / p_.srf) * 180 / kPi << " deg, k_c = "
+       << p_.dp_reduced(p_.srf).k_c << " Pa, alpha_phi = " << p_.dp_reduced(p_.srf).alpha_phi
+       << (p_.srf > 1 && p_.srf_ramp > 0 ? ", reached over " + std::to_string(p_.srf_ramp) + " s" : "");
+  os << "\n"
      << "  walls: stress and velocity extrapolated from the soil (Adami et al. 2012 on sigma),\n"
      << "         the stress mirrored in free-slip walls (no shear traction);\n"
      << "         in the velocity gradient and the viscosity the wall moves with the extrapolated\n"
@@ -281,6 +294,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
 
 template <int D>
 void SoilModule<D>::rates(Simulation<D>& sim) {
+  select_strength(sim.time);
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { rates_with(sim, k); });
 }
 
@@ -491,7 +505,8 @@ double SoilModule<D>::admissible(Sym3& sigma) const {
 }
 
 template <int D>
-void SoilModule<D>::predict(Simulation<D>&, double dt) {
+void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
+  select_strength(sim.time);
   grid_.moved(0.5 * dt, g_.vel());
   symplectic_predict<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
@@ -506,7 +521,8 @@ void SoilModule<D>::predict(Simulation<D>&, double dt) {
 }
 
 template <int D>
-void SoilModule<D>::correct(Simulation<D>&, double dt) {
+void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
+  select_strength(sim.time);
   symplectic_correct<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);

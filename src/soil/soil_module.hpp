@@ -56,6 +56,11 @@ class SoilModule final : public Module<D> {
   void set_geostatic_stress(const Simulation<D>& sim);
   // Returns the stress to admissible and gives the equivalent plastic strain increment.
   double admissible(Sym3& sigma) const;
+  // The cone in force at time t (SoilParams::srf_at: strength reduction).
+  void select_strength(double t) {
+    const double f = p_.srf_at(t);
+    if (f != srf_now_) dp_ = p_.dp_reduced(srf_now_ = f);
+  }
 
   ParticleSet<D> g_{"soil"};
   GroupGrid<D> grid_;
@@ -82,7 +87,8 @@ class SoilModule final : public Module<D> {
   ThreadArrays<Sym3> diff_t_;    // stress diffusion
 
   SoilParams p_;
-  soil::DpConstants dp_;
+  soil::DpConstants dp_;       // in force now (select_strength)
+  double srf_now_ = 0;         // the strength reduction factor dp_ has
   soil::ElasticModuli el_;
   double cp_ = 0;        // P-wave speed
   double art_n_ = 0;     // artificial stress exponent used

@@ -19,6 +19,19 @@ double SoilParams::p_wave_speed() const {
   return std::sqrt((m.K + 4.0 * m.G / 3.0) / rho);
 }
 
+soil::DpConstants SoilParams::dp_reduced(double factor) const {
+  // The reduced dilatancy follows the same rule, so that psi <= phi still holds.
+  return soil::dp_constants(c / factor, std::atan(std::tan(phi) / factor),
+                            std::atan(std::tan(psi) / factor), fit);
+}
+
+double SoilParams::srf_at(double t) const {
+  if (srf <= 1) return srf;
+  if (t < srf_from) return 1;
+  if (srf_ramp <= 0 || t >= srf_from + srf_ramp) return srf;
+  return 1 + (srf - 1) * (t - srf_from) / srf_ramp;
+}
+
 SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   SoilParams p;
@@ -74,6 +87,9 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   p.damping_until = e.num_in("damping_until", 0.0, 0, inf);
   if (p.damping > 0 && p.damping_until <= 0)
     e.fail("attribute 'damping' needs 'damping_until' (s): the damping must end before the dynamic phase");
+  p.srf = e.num_in("srf", 1.0, 0, inf, true);
+  p.srf_from = e.num_in("srf_from", 0.0, 0, inf);
+  p.srf_ramp = e.num_in("srf_ramp", 0.0, 0, inf);
   e.only_children({});
   e.finish();
   return p;

@@ -37,8 +37,19 @@ struct SoilParams {
   double k0 = 0;            // the K0 used (Jaky: 1 - sin phi)
   double damping = 0;       // Bui & Fukagawa velocity damping xi; 0 = off
   double damping_until = 0; // damping applies while t < damping_until (s)
+  // Strength reduction (Bui et al. 2011; Griffiths & Lane 1999): from t = srf_from on, the soil
+  // has c / F, tan(phi) / F and tan(psi) / F, F rising linearly from 1 to srf over srf_ramp
+  // seconds (0: at once) so that the drop in strength does not itself shake the slope. Before
+  // srf_from, the geostatic stage runs with F = min(1, srf): a sweep value below 1 (a stronger
+  // soil) applies from the start, so that the settling never sees a weaker soil than the one
+  // tested.
+  double srf = 1;
+  double srf_from = 0;
+  double srf_ramp = 0;
 
-  soil::DpConstants dp() const { return soil::dp_constants(c, phi, psi, fit); }
+  double srf_at(double t) const;
+  soil::DpConstants dp_reduced(double factor) const;
+
   soil::ElasticModuli moduli() const { return soil::elastic_moduli(E, nu); }
   // P-wave speed sqrt((K + 4G/3)/rho): the signal speed of the CFL condition.
   double p_wave_speed() const;
