@@ -66,7 +66,7 @@ struct BishopResult {
   Eigen::Vector2d exit() const { return dir > 0 ? Eigen::Vector2d(x2, y2) : Eigen::Vector2d(x1, y1); }
 };
 
-// Bishop's simplified method (Bishop 1955, Eq. 7 with u = 0; e.g. Duncan & Wright 2005 Eq. 6.61)
+// Bishop's simplified method (Bishop 1955, Géotechnique 5(1); here with pore pressure u = 0)
 // on `nslices` slices of equal width b over the slip mass:
 //   F = sum[(c b + W tan(phi)) / m_alpha] / sum[W sin(alpha)],
 //   m_alpha = cos(alpha) + sin(alpha) tan(phi) / F,
