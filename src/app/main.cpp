@@ -296,9 +296,12 @@ int cmd_fos(int argc, char** argv) {
 #ifdef TALUS_HAVE_SOIL
   const SoilParams sp = parse_soil(md.xml(), cd.constants);
   const double c = sp.c, phi = sp.phi, rho = sp.rho;
+  // The case's own strength reduction belongs to the SPH run (from srf_from on); talus fos
+  // takes the full strength and reduces it only by --srf.
+  const double case_srf = sp.srf;
 #else
   (void)md;
-  double c = 0, phi = 0, rho = 0;
+  double c = 0, phi = 0, rho = 0, case_srf = 1;
   throw InputError(xml + ": this build has no soil module (TALUS_MODULES), so no <soil> to analyse");
 #endif
   const Eigen::Vector3d g = cd.constants.gravity;
@@ -331,6 +334,9 @@ int cmd_fos(int argc, char** argv) {
 
   std::printf("case '%s', soil '%s': c = %g Pa, phi = %g deg, gamma = %g N/m^3 (rho %g kg/m^3, |g| %g m/s^2)\n",
               cd.name.c_str(), md.name.c_str(), c, phi * rad2deg, gamma, rho, g.norm());
+  if (case_srf != 1)
+    std::printf("note: the case's <soil srf=\"%g\"> (for the SPH run) is not applied; --srf sets "
+                "the reduction here\n", case_srf);
   if (srf != 1)
     std::printf("strength reduction srf = %g: c = %g Pa, phi = %g deg\n", srf, c_used,
                 phi_used * rad2deg);
@@ -357,7 +363,8 @@ int cmd_fos(int argc, char** argv) {
     o += "  \"inputs\": {\"soil\": " + jstr(md.name) + ", \"c\": " + jnum(c) +
          ", \"phi_deg\": " + jnum(phi * rad2deg) + ", \"rho\": " + jnum(rho) +
          ", \"g\": " + jnum(g.norm()) + ", \"gamma\": " + jnum(gamma) +
-         ", \"srf\": " + jnum(srf) + ", \"c_used\": " + jnum(c_used) +
+         ", \"srf\": " + jnum(srf) + ", \"case_srf\": " + jnum(case_srf) +
+         ", \"c_used\": " + jnum(c_used) +
          ", \"phi_used_deg\": " + jnum(phi_used * rad2deg) +
          ", \"nslices\": " + std::to_string(opt.nslices) + ", \"dp\": " + jnum(dp) + "},\n";
     o += "  \"fos\": " + jnum(r.best.fos) + ",\n";
