@@ -45,6 +45,7 @@ const char* kMainHelp =
     "  run OUTDIR                run a generated case (parts/, parts.xmf, probes.csv, run.log)\n"
     "  measure OUTDIR            probe time series from the snapshots (CSV)\n"
     "  vtk OUTDIR                one VTU file per snapshot, and a .pvd time series\n"
+    "  fos CASE.xml              factor of safety of a 2D soil slope (Bishop, circular slips)\n"
     "  modules                   list the physics modules and material types of this build\n"
     "\n"
     "`talus <command> --help` describes each command. Exit codes: 0 success, 2 bad input\n"

@@ -254,6 +254,8 @@ TEST(FosCli, GriffithsLanePrintsFosAndWritesJson) {
 
   ASSERT_EQ(run_talus("fos --help", dir, out, err), 0);
   EXPECT_NE(out.find("usage: talus fos CASE.xml"), std::string::npos);
+  ASSERT_EQ(run_talus("--help", dir, out, err), 0);
+  EXPECT_NE(out.find("  fos CASE.xml "), std::string::npos) << out;
 }
 
 TEST(FosCli, BadInputExitsTwoWithOneLine) {
