@@ -62,6 +62,7 @@ Spin3 spin_rate(const Eigen::Matrix3d& grad_v) {
 const char* dp_fit_name(DpFit fit) {
   switch (fit) {
     case DpFit::PlaneStrain: return "plane-strain";
+    case DpFit::PlaneStrainFlow: return "plane-strain-flow";
     case DpFit::Outer: return "outer";
     case DpFit::Inner: return "inner";
   }
@@ -69,10 +70,10 @@ const char* dp_fit_name(DpFit fit) {
 }
 
 DpFit dp_fit_from_name(const std::string& name) {
-  for (DpFit f : {DpFit::PlaneStrain, DpFit::Outer, DpFit::Inner})
+  for (DpFit f : {DpFit::PlaneStrain, DpFit::PlaneStrainFlow, DpFit::Outer, DpFit::Inner})
     if (name == dp_fit_name(f)) return f;
   throw InputError("unknown Drucker-Prager fit '" + name +
-                   "', expected plane-strain, outer or inner");
+                   "', expected plane-strain, plane-strain-flow, outer or inner");
 }
 
 namespace {
@@ -86,10 +87,28 @@ double cone_alpha(double a, DpFit fit) {
       const double t = std::tan(a);
       return t / std::sqrt(9.0 + 12.0 * t * t);
     }
+    case DpFit::PlaneStrainFlow: return cone_alpha(a, DpFit::PlaneStrain);  // for g; f below
     case DpFit::Outer: return 2.0 * std::sin(a) / (std::sqrt(3.0) * (3.0 - std::sin(a)));
     case DpFit::Inner: return 2.0 * std::sin(a) / (std::sqrt(3.0) * (3.0 + std::sin(a)));
   }
   return 0.0;
+}
+
+// Plane strain with the flow rule's dilatancy: in steady plastic flow the plastic strain along
+// z vanishes, dg/dsigma_zz = alpha_psi + s_zz / (2 sqrt J2) = 0, so s_zz = -2 alpha_psi sqrt J2.
+// With the in-plane radius q = (s1 - s3)/2 and centre m this gives sqrt J2 = q / sqrt(1 -
+// 3 alpha_psi^2) and I1 = 3 m - 3 alpha_psi sqrt J2, and f = 0 becomes
+//   q (1 - 3 alpha_phi alpha_psi) / sqrt(1 - 3 alpha_psi^2) + 3 alpha_phi m = k_c.
+// Mohr-Coulomb is q + m sin(phi) = c cos(phi) (tension positive), so with
+// A = (1 - 3 alpha_phi alpha_psi) / sqrt(1 - 3 alpha_psi^2):
+//   alpha_phi = sin(phi) / (3 (sqrt(1 - 3 alpha_psi^2) + alpha_psi sin(phi))),  k_c = A c cos(phi).
+// psi = phi gives seed Eq. 8 again; psi = 0 gives alpha_phi = sin(phi)/3, k_c = c cos(phi).
+DpConstants plane_strain_flow(double c, double phi, double psi) {
+  const double ap = cone_alpha(psi, DpFit::PlaneStrain);
+  const double root = std::sqrt(1.0 - 3.0 * ap * ap);
+  const double a = std::sin(phi) / (3.0 * (root + ap * std::sin(phi)));
+  const double A = (1.0 - 3.0 * a * ap) / root;
+  return DpConstants{a, A * c * std::cos(phi), ap, DpFit::PlaneStrainFlow};
 }
 
 double cone_k(double c, double phi, DpFit fit) {
@@ -98,6 +117,7 @@ double cone_k(double c, double phi, DpFit fit) {
       const double t = std::tan(phi);
       return 3.0 * c / std::sqrt(9.0 + 12.0 * t * t);  // seed Eq. 8
     }
+    case DpFit::PlaneStrainFlow: return cone_k(c, phi, DpFit::PlaneStrain);  // not used
     case DpFit::Outer:
       return 6.0 * c * std::cos(phi) / (std::sqrt(3.0) * (3.0 - std::sin(phi)));
     case DpFit::Inner:
@@ -119,6 +139,7 @@ DpConstants dp_constants(double c, double phi, double psi, DpFit fit) {
   if (!(c >= 0.0)) throw InputError("Drucker-Prager cohesion must be >= 0");
   require_angle(phi, "phi");
   require_angle(psi, "psi");
+  if (fit == DpFit::PlaneStrainFlow) return plane_strain_flow(c, phi, psi);
   return DpConstants{cone_alpha(phi, fit), cone_k(c, phi, fit), cone_alpha(psi, fit), fit};
 }
 

@@ -77,6 +77,9 @@ Spin3 spin_rate(const Eigen::Matrix3d& grad_v);       // (L - L^T)/2
 // dp_fit_name().
 enum class DpFit {
   PlaneStrain,  // "plane-strain": seed Eq. 8/10, alpha = tan/sqrt(9 + 12 tan^2), k = 3c/sqrt(..)
+  PlaneStrainFlow,  // "plane-strain-flow": Mohr-Coulomb in plane strain at the flow rule's psi
+                    // (equals plane-strain when psi = phi; alpha = sin(phi)/3, k = c cos(phi)
+                    // when psi = 0)
   Outer,        // "outer":  through the MC compression meridian, 3 - sin(phi)
   Inner,        // "inner":  through the MC extension meridian,   3 + sin(phi)
 };

@@ -47,7 +47,7 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
            " deg (the dilatancy angle cannot exceed the friction angle)");
   p.phi = soil::deg_to_rad(phi_deg);
   p.psi = soil::deg_to_rad(psi_deg);
-  p.fit = soil::dp_fit_from_name(e.choice("cone", "plane-strain", {"plane-strain", "outer", "inner"}));
+  p.fit = soil::dp_fit_from_name(e.choice("cone", "plane-strain", {"plane-strain", "plane-strain-flow", "outer", "inner"}));
   const std::string pl =
       e.choice("plasticity", "bui-rate", {"bui-rate", "return-bui", "return-consistent"});
   p.plasticity = pl == "bui-rate"     ? SoilPlasticity::BuiRate

@@ -142,6 +142,37 @@ TEST(DruckerPrager, PlaneStrainFitIsMohrCoulombWithoutPlasticStrainZ) {
   }
 }
 
+TEST(DruckerPrager, PlaneStrainFlowFitIsMohrCoulombAtTheFlowRulesDilatancy) {
+  // The same argument for non-associated flow: the plastic strain along z vanishes when
+  // dg/dsigma_zz = 0, s_zz = -2 alpha_psi sqrt(J2), i.e. d = -3 alpha_psi q / sqrt(1 -
+  // 3 alpha_psi^2); on that state f = 0 must be Mohr-Coulomb q = -m sin(phi) + c cos(phi).
+  // psi = phi must give seed Eq. 8, psi = 0 alpha = sin(phi)/3 and k = c cos(phi).
+  // Tolerance: round-off.
+  for (double phi_deg : {5.0, 20.0, 35.0}) {
+    const double phi = deg_to_rad(phi_deg), c = 11 * kPa;
+    for (double psi_deg : {0.0, 0.5 * phi_deg, phi_deg}) {
+      const DpConstants dp = dp_constants(c, phi, deg_to_rad(psi_deg), DpFit::PlaneStrainFlow);
+      for (double m : {-5 * kPa, -80 * kPa}) {
+        const double q = -m * std::sin(phi) + c * std::cos(phi);
+        const double ap = dp.alpha_psi;
+        const double d = -3 * ap * q / std::sqrt(1 - 3 * ap * ap);
+        const Sym3 sigma = diag(m + q, m - q, m + d);
+        EXPECT_NEAR(yield_f(sigma, dp), 0.0, 1e-12 * std::abs(m) + 1e-12 * c) << phi_deg << " " << psi_deg;
+        // dg/dsigma has the form of df/dsigma with alpha_psi in place of alpha_phi.
+        const DpConstants g{dp.alpha_psi, dp.k_c, dp.alpha_psi, dp.fit};
+        EXPECT_NEAR(yield_gradient(sigma, g).c[2], 0.0, 1e-12) << phi_deg << " " << psi_deg;
+      }
+    }
+    const DpConstants assoc = dp_constants(c, phi, phi, DpFit::PlaneStrainFlow);
+    const DpConstants bui = dp_constants(c, phi, phi, DpFit::PlaneStrain);
+    EXPECT_NEAR(assoc.alpha_phi, bui.alpha_phi, 1e-14);
+    EXPECT_NEAR(assoc.k_c, bui.k_c, 1e-9);
+    const DpConstants psi0 = dp_constants(c, phi, 0, DpFit::PlaneStrainFlow);
+    EXPECT_NEAR(psi0.alpha_phi, std::sin(phi) / 3, 1e-14);
+    EXPECT_NEAR(psi0.k_c, c * std::cos(phi), 1e-9);
+  }
+}
+
 TEST(DruckerPrager, ElasticModuliFromYoungAndPoisson) {
   // E = 0.84 MPa, nu = 0.3 (seed README): K = 0.84/(3 * 0.4) = 0.7 MPa, G = 0.84/2.6 MPa.
   EXPECT_NEAR(kRods.K, 0.7e6, 1e-9);
@@ -150,7 +181,7 @@ TEST(DruckerPrager, ElasticModuliFromYoungAndPoisson) {
 }
 
 TEST(DruckerPrager, NamesRoundTripAndBadInputThrows) {
-  for (DpFit f : {DpFit::PlaneStrain, DpFit::Outer, DpFit::Inner})
+  for (DpFit f : {DpFit::PlaneStrain, DpFit::PlaneStrainFlow, DpFit::Outer, DpFit::Inner})
     EXPECT_EQ(dp_fit_from_name(dp_fit_name(f)), f);
   EXPECT_STREQ(dp_fit_name(DpFit::PlaneStrain), "plane-strain");
   EXPECT_STREQ(dp_fit_name(DpFit::Outer), "outer");
