@@ -61,6 +61,11 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase1_check.py
             $<TARGET_FILE:talus> --dp 0.004)
   set_tests_properties(tcase1_collapse_dp4mm PROPERTIES LABELS validation)
+  # T-Case 2: the stable twin, the failing slope to 5 s, the SPH FoS within 10 % of Bishop.
+  add_test(NAME tcase2_cohesive_slope
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase2_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(tcase2_cohesive_slope PROPERTIES LABELS validation)
   foreach(case tcase1_granular_collapse tcase1_granular_collapse_E084)
     add_test(NAME ${case}_dp2mm
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase1_check.py

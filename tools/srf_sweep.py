@@ -2,10 +2,12 @@
 """Factor of safety of a Talus soil slope by strength reduction (Griffiths & Lane 1999 in FE,
 Bui et al. 2011 in SPH).
 
-For each strength reduction factor F the case is copied with srf="F" srf_from="T0" on its
-<soil> element and tmax = T0 + window, generated with `talus gencase` and run with
-`talus run --quiet`. From t = T0 (the end of the damped geostatic stage) the soil has c / F and
-tan(phi) / F (docs/case-format.md, <soil>). Each run is judged from its probes.csv:
+For each strength reduction factor F the case is copied with srf="F" srf_from="T0"
+srf_ramp="R" on its <soil> element and tmax = T0 + window, generated with `talus gencase` and
+run with `talus run --quiet`. From t = T0 (--t0, default 1 s: the end of the damped geostatic
+stage) the soil has c / F and tan(phi) / F (docs/case-format.md, <soil>), reached over --ramp
+seconds (default 1 s, so that the drop in strength does not itself shake the slope; 0 = at
+once); the run ends at T0 + --window (default 4 s). Each run is judged from its probes.csv:
 
   crest displacement  |u(t) - u(T0)| of a <material> probe (default "crest"), the growth after
                       the strength is reduced
@@ -24,11 +26,13 @@ displacement at the end against F: the sweep curve).
 
   tools/srf_sweep.py xml_cases/tcase2_cohesive_slope.xml --bisect 0.7 1.2 --outdir out/srf10
   tools/srf_sweep.py xml_cases/tcase2_cohesive_slope_H5.xml --srf 1.2,1.3,1.4 --outdir out/srf5
+  tools/srf_sweep.py xml_cases/tcase2_cohesive_slope_H5.xml --replot --outdir out/srf5
 
 Errors print one line and exit with status 1.
 """
 import argparse
 import csv
+import glob
 import json
 import math
 import os
@@ -124,6 +128,11 @@ def run_one(args, xml, srf):
             r = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT)
             if r.returncode != 0:
                 raise SweepError("%s failed (exit %d), see %s" % (" ".join(cmd), r.returncode, log))
+    return evaluate(args, out, srf)
+
+
+def evaluate(args, out, srf):
+    """Judges the finished run in `out` (its probes.csv and run.log)."""
     cols = read_probes(os.path.join(out, "probes.csv"))
     ts, us = crest_growth(cols, args.probe, args.t0)
     res = judge(ts, us, args.t0, args.window, args.last, args.v_fail)
@@ -175,13 +184,15 @@ def main():
     ap.add_argument("--outdir", required=True)
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--srf", help="comma-separated list of factors")
+    g.add_argument("--replot", action="store_true",
+                   help="judge and plot the runs already in OUTDIR (srf_*/) without running anything")
     g.add_argument("--bisect", nargs=2, type=float, metavar=("LO", "HI"),
                    help="a standing and a failing factor to bisect between")
     ap.add_argument("--tol", type=float, default=0.02, help="bisection: stop when HI - LO < tol")
     ap.add_argument("--t0", type=float, default=1.0, help="srf_from: end of the geostatic stage (s)")
-    ap.add_argument("--ramp", type=float, default=0.0,
+    ap.add_argument("--ramp", type=float, default=1.0,
                     help="srf_ramp: F rises from 1 to its value over this time after t0 (s)")
-    ap.add_argument("--window", type=float, default=3.0, help="time judged after t0 (s)")
+    ap.add_argument("--window", type=float, default=4.0, help="time judged after t0 (s)")
     ap.add_argument("--tout", type=float, default=0.5, help="snapshot interval of the runs (s)")
     ap.add_argument("--last", type=float, default=1.0, help="the end of the window judged (s)")
     ap.add_argument("--v-fail", type=float, default=0.01,
@@ -197,7 +208,13 @@ def main():
             xml = f.read()
         os.makedirs(args.outdir, exist_ok=True)
         runs = []
-        if args.srf:
+        if args.replot:
+            for d in sorted(glob.glob(os.path.join(args.outdir, "srf_*"))):
+                if os.path.exists(os.path.join(d, "probes.csv")):
+                    runs.append(evaluate(args, d, float(os.path.basename(d)[4:])))
+            if not runs:
+                raise SweepError("%s: no finished srf_*/ runs to replot" % args.outdir)
+        elif args.srf:
             for s in args.srf.split(","):
                 runs.append(run_one(args, xml, float(s)))
         else:
@@ -233,7 +250,9 @@ def main():
                    "runs": [{k: v for k, v in r.items() if k not in ("t", "u")} for r in runs]}
         with open(os.path.join(args.outdir, "sweep.json"), "w") as f:
             json.dump(summary, f, indent=1)
-        plot(runs, os.path.join(args.outdir, "sweep.png"), os.path.basename(args.case))
+        m = re.search(r'<talus\b[^>]*\bname\s*=\s*"([^"]*)"', xml)
+        plot(runs, os.path.join(args.outdir, "sweep.png"),
+             "%s: crest displacement after the strength reduction" % (m.group(1) if m else args.case))
         if fos is None:
             print("no bracket: standing %s, failed %s" % (stand, fail))
         else:

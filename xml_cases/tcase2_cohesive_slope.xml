@@ -9,7 +9,8 @@
      k = c cos(phi)), the cone that has Bishop's Mohr-Coulomb strength in this flow; the seed
      paper's Eq. 8 cone (cone="plane-strain") is about 2 % weaker for psi = 0.
      Stages: K0 = 1 - sin phi initial stress, damped settling to t = 1 s (Bui & Fukagawa,
-     xi = 0.02), then free motion. Strength reduction: add srf="F" srf_from="1" to <soil>.
+     xi = 0.02), then free motion. Strength reduction: srf="F" srf_from="1" srf_ramp="1" on
+     <soil>, or tools/srf_sweep.py for a series and the factor of safety.
      The stable twin (H = 5 m, FoS 1.31) is tcase2_cohesive_slope_H5.xml.
      talus gencase xml_cases/tcase2_cohesive_slope.xml out/tcase2 && talus run out/tcase2 -->
 <talus version="1" name="tcase2_cohesive_slope" dim="2">

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""T-Case 2 factor of safety: Bishop (talus fos) against SPH strength reduction, with its cost.
+
+For each slope (10 m: xml_cases/tcase2_cohesive_slope.xml, 5 m: ..._H5.xml) and each dp, runs
+`talus fos` on the case at that dp and tools/srf_sweep.py --bisect between 0.85 and 1.15 times
+the Bishop value (settling to 1 s, reduction ramped over 1 s, failed when the crest moves
+faster than 1 cm/s over 4 s to 5 s; docs/validation.md). Prints one Markdown row per run:
+Bishop FoS, SPH FoS and its bracket, the error, the number of runs and their total wall time.
+
+  bench/tcase2_fos.py                                  (dp = 0.25 m, both slopes; ~3 min)
+  bench/tcase2_fos.py --dps 0.25,0.125 --slopes 10     (the finer run costs ~8x per SRF)
+  bench/tcase2_fos.py --cone plane-strain              (the seed paper's Eq. 8 cone)
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SWEEP = os.path.join(ROOT, "tools", "srf_sweep.py")
+CASES = {"10": "tcase2_cohesive_slope.xml", "5": "tcase2_cohesive_slope_H5.xml"}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dps", default="0.25")
+    ap.add_argument("--slopes", default="10,5")
+    ap.add_argument("--cone", help="override the cone of <soil> (plane-strain, plane-strain-flow, ...)")
+    ap.add_argument("--tol", type=float, default=0.02)
+    ap.add_argument("--outdir")
+    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
+    args = ap.parse_args()
+    out = args.outdir or tempfile.mkdtemp(prefix="talus_tcase2_fos_")
+    print("| H (m) | dp (m) | cone | Bishop FoS | SPH FoS | bracket | error | runs | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for h in args.slopes.split(","):
+        for dp in args.dps.split(","):
+            xml = open(os.path.join(ROOT, "xml_cases", CASES[h])).read()
+            xml = re.sub(r'(<constants\b[^>]*?\bdp\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % dp, xml, count=1)
+            if args.cone:
+                xml = re.sub(r'(\scone\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % args.cone, xml, count=1)
+            cone = re.search(r'\scone\s*=\s*"([^"]*)"', xml).group(1)
+            d = os.path.join(out, "H%s_dp%s_%s" % (h, dp, cone))
+            os.makedirs(d, exist_ok=True)
+            case = os.path.join(d, "case.xml")
+            open(case, "w").write(xml)
+            js = os.path.join(d, "fos.json")
+            subprocess.run([args.talus, "fos", case, "--json", js], check=True, stdout=subprocess.DEVNULL)
+            fb = json.load(open(js))["fos"]
+            r = subprocess.run([sys.executable, SWEEP, case, "--bisect", "%.4f" % (0.85 * fb), "%.4f" % (1.15 * fb),
+                                "--tol", str(args.tol), "--ramp", "1", "--window", "4", "--outdir", d,
+                                "--talus", args.talus], capture_output=True, text=True)
+            if r.returncode != 0:
+                print("| %s | %s | %s | %.4f | sweep failed: %s |" % (h, dp, cone, fb, r.stderr.strip()))
+                continue
+            sw = json.load(open(os.path.join(d, "sweep.json")))
+            wall = sum(x["wall_s"] for x in sw["runs"])
+            print("| %s | %s | %s | %.4f | %.4f | [%.4f, %.4f] | %+.1f %% | %d | %.0f |"
+                  % (h, dp, cone, fb, sw["fos"], sw["largest_standing"], sw["smallest_failed"],
+                     100 * (sw["fos"] / fb - 1), len(sw["runs"]), wall), flush=True)
+    print("runs in %s" % out)
+
+
+if __name__ == "__main__":
+    main()
