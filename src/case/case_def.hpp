@@ -36,7 +36,7 @@ struct GeometryCmd {
   std::string where;          // file:line: <element>, for errors found later
 };
 
-enum class ProbeKind { Point, Material, Front, Energy };
+enum class ProbeKind { Point, Material, Front, Energy, Force };
 
 struct ProbeDef {
   ProbeKind kind = ProbeKind::Point;
@@ -44,7 +44,7 @@ struct ProbeDef {
   Eigen::Vector3d pos{0, 0, 0};
   std::vector<std::string> vars;  // point probes: vel, rho, p
   double radius = 0;              // material probes: particles within radius of pos at t = 0
-  int material = -1;              // front and energy probes: which material (-1 all continuum)
+  int material = -1;              // front, energy: which material (-1 all continuum); force: the wall
   int axis = 0;                   // front probes: 0 x, 1 y, 2 z
   double sign = 1;                // front probes: +1 the largest coordinate, -1 the smallest
   std::string where;

@@ -182,7 +182,7 @@ void read_execution(const XmlElem& e, Execution& ex) {
 void read_probes(const XmlElem& e, CaseDef& cd) {
   const int D = cd.constants.dim;
   cd.execution.probe_every = e.num_in("every", 0.0, 0, kInf);
-  e.only_children({"point", "material", "front", "energy"});
+  e.only_children({"point", "material", "front", "energy", "force"});
   e.finish();
   std::set<std::string> names;
   for (const XmlElem& c : e.children()) {
@@ -208,6 +208,13 @@ void read_probes(const XmlElem& e, CaseDef& cd) {
       p.kind = ProbeKind::Material;
       p.pos = to3(c.vec("pos", D));
       p.radius = c.num_in("radius", cd.constants.h(), 0, kInf, true);
+    } else if (c.tag() == "force") {
+      p.kind = ProbeKind::Force;
+      if (!c.has("material")) c.fail("attribute 'material' is required: the wall whose load is summed");
+      p.material = material_ref(c, cd, c.str("material"));
+      if (cd.materials[p.material].kind != MaterialKind::Solid)
+        c.fail("a force probe sums the load on a solid material (a wall), not on '" +
+               c.str("material") + "'");
     } else if (c.tag() == "energy") {
       p.kind = ProbeKind::Energy;
       p.material = c.has("material") ? material_ref(c, cd, c.str("material")) : -1;

@@ -67,6 +67,16 @@ struct ThreadArrays {
     per_thread[t].assign(n, zero);
     return per_thread[t];
   }
+  // out[i] += the threads' values, in thread order (the same sum whatever the schedule).
+  void add_to(std::vector<T>& out, int threads) const {
+    const std::size_t n = out.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      T v = out[i];
+      for (int t = 0; t < threads; ++t) v += per_thread[t][i];
+      out[i] = v;
+    }
+  }
 };
 
 }  // namespace talus

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -25,7 +26,8 @@ Simulation<D>::Simulation(const Constants& c, std::vector<MaterialDef> mats, con
       solid_stress(solids.template add<Sym3>("stress", false)),
       solid_vel_ext(solids.template add<Vec<D>>("vel_ext", false)),
       solid_wsum(solids.template add<double>("wsum", false)),
-      solid_normal(solids.template add<Vec<D>>("normal", true)) {
+      solid_normal(solids.template add<Vec<D>>("normal", true)),
+      solid_force(solids.template add<Vec<D>>("force", false)) {
   noslip_of_mat.assign(materials.size(), 1);
 }
 
@@ -84,6 +86,7 @@ void Simulation<D>::evaluate() {
   for (auto& m : modules) m->prepare(*this);
   t0 = omp_get_wtime();
   phases.prepare += t0 - t1;
+  if (solid_force_needed) std::fill(solid_force.begin(), solid_force.end(), Vec<D>::Zero());
   for (auto& m : modules) m->rates(*this);
   phases.rates += omp_get_wtime() - t0;
 }

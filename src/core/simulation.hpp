@@ -54,6 +54,12 @@ class Simulation {
   std::vector<Vec<D>>& solid_vel_ext;  // velocity seen by continuum neighbours (no-slip)
   std::vector<double>& solid_wsum;     // Shepard sum of the extrapolation
   std::vector<Vec<D>>& solid_normal;   // unit normal towards the continuum (free-slip mirror)
+  // The force the continuum exerts on each solid particle (N; N per metre in 2D), the reaction
+  // to what the solid exerts on its continuum neighbours, from the latest force evaluation.
+  // Continuum modules add to it in rates() only when solid_force_needed (force probes, rigid
+  // bodies): a case that asks for no reaction pays nothing.
+  std::vector<Vec<D>>& solid_force;
+  bool solid_force_needed = false;
   std::vector<std::uint8_t> noslip_of_mat;  // per material index, for walls
 
   std::vector<std::unique_ptr<Module<D>>> modules;

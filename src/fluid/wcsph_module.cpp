@@ -205,11 +205,15 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   const int nt = omp_get_max_threads();
   acc_t_.prepare(nt);
   sca_t_.prepare(nt);
+  const bool reactions = sim.solid_force_needed;
+  const std::size_t ns = sim.solids.size();
+  if (reactions) wall_f_t_.prepare(nt);
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
       [&](int t) {
         acc_t_.zeroed(t, n, Vec<D>::Zero());
         sca_t_.zeroed(t, 3 * n, 0.0);  // per particle: drho, ddt sum, max |mu|
+        if (reactions) wall_f_t_.zeroed(t, ns, Vec<D>::Zero());
       },
       [&](int t, std::size_t i, const std::uint32_t* nb, const double* nb_r2, std::uint32_t cnt) {
       std::vector<Vec<D>>& A = acc_t_.per_thread[t];
@@ -264,7 +268,10 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
             if (vdx_ns < 0) pi_ij = (-alpha_w * c0 * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj);
             visc_i = std::max(visc_i, std::abs(mu));
           }
-          ai -= (mj * (prs_i + pj / (rhoj * rhoj) + pi_ij) * F) * dx;
+          const Vec<D> fw = (mj * (prs_i + pj / (rhoj * rhoj) + pi_ij) * F) * dx;
+          ai -= fw;
+          // Action = reaction: the solid particle gets minus the force it exerts on i.
+          if (reactions) wall_f_t_.per_thread[t][j] += mi * fw;
           dri += mj * vdx * F;
         }
       });
@@ -273,6 +280,8 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
       S[3 * i + 1] += ddti;
       S[3 * i + 2] = visc_i;
       });
+
+  if (reactions) wall_f_t_.add_to(sim.solid_force, nt);
 
   // Sum the thread arrays (fixed order), add gravity, and find the stable dt.
   Vec<D>* acc = acc_.data();

@@ -58,6 +58,7 @@ class WcsphModule final : public Module<D> {
   // Per-thread accumulators of the symmetric pair loop (not particle columns: never permuted).
   ThreadArrays<Vec<D>> acc_t_;
   ThreadArrays<double> sca_t_;
+  ThreadArrays<Vec<D>> wall_f_t_;  // reaction on the solids (Simulation::solid_force)
   std::vector<Vec<D>>& x_n_;
   std::vector<Vec<D>>& v_n_;
   std::vector<double>& rho_n_;

@@ -24,6 +24,8 @@ void put(std::ostringstream& o, double v) {
 template <int D>
 ProbeSet<D>::ProbeSet(const std::vector<ProbeDef>& defs, Simulation<D>& sim) : defs_(defs) {
   tracked_.resize(defs_.size());
+  for (const ProbeDef& d : defs_)
+    if (d.kind == ProbeKind::Force) sim.solid_force_needed = true;
   for (std::size_t k = 0; k < defs_.size(); ++k) {
     const ProbeDef& d = defs_[k];
     if (d.kind != ProbeKind::Material) continue;
@@ -66,6 +68,8 @@ std::string ProbeSet<D>::header() const {
       for (int a = 0; a < D; ++a) o << "," << n << ".v" << axis_name(a);
     } else if (d.kind == ProbeKind::Energy) {
       o << "," << n << ".ke," << n << ".vmax," << n << ".umax";
+    } else if (d.kind == ProbeKind::Force) {
+      for (int a = 0; a < D; ++a) o << "," << n << ".f" << axis_name(a);
     } else {
       o << "," << n;
     }
@@ -133,6 +137,14 @@ std::string ProbeSet<D>::sample(Simulation<D>& sim) {
         put(o, u.norm());
         for (int a = 0; a < D; ++a) put(o, vs[a]);
       }
+    } else if (d.kind == ProbeKind::Force) {
+      // The continuum's load on the wall, from the step's last force evaluation (t - dt/2);
+      // none before the first step.
+      Vec<D> f = Vec<D>::Zero();
+      const auto& mat = sim.solids.mat();
+      for (std::size_t j = 0; j < sim.solids.size(); ++j)
+        if (static_cast<int>(mat[j]) == d.material) f += sim.solid_force[j];
+      for (int a = 0; a < D; ++a) put(o, sim.step == 0 ? nan : f[a]);
     } else if (d.kind == ProbeKind::Energy) {
       // Kinetic energy sum m v^2 / 2 (J; J per metre of depth in 2D), the largest speed and
       // the largest displacement since t = 0 (groups that keep one, "disp": soil).

@@ -334,6 +334,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   acc_t_.prepare(nt);
   sca_t_.prepare(nt);
   if (diffuse) diff_t_.prepare(nt);
+  const bool reactions = sim.solid_force_needed;
+  const std::size_t ns = s.size();
+  if (reactions) wall_f_t_.prepare(nt);
 
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
@@ -341,6 +344,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         acc_t_.zeroed(t, n, Vec<D>::Zero());
         sca_t_.zeroed(t, S * n, 0.0);
         if (diffuse) diff_t_.zeroed(t, n, Sym3{});
+        if (reactions) wall_f_t_.zeroed(t, ns, Vec<D>::Zero());
       },
       [&](int t, std::size_t i, const std::uint32_t* nb, const double* nb_r2, std::uint32_t cnt) {
         std::vector<Vec<D>>& A = acc_t_.per_thread[t];
@@ -422,7 +426,10 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
             visc_i = std::max(visc_i, std::abs(mu));
             for (int a = 0; a < D; ++a)
               for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
-            ai += m_w * (contract<D>(T, gW) - pi_ij * gW);
+            const Vec<D> fw = m_w * (contract<D>(T, gW) - pi_ij * gW);
+            ai += fw;
+            // Action = reaction: the solid particle gets minus the force it exerts on i.
+            if (reactions) wall_f_t_.per_thread[t][j] -= mi * fw;
             dri += m_w * (vi - vs[j]).dot(gW);
           }
         });
@@ -433,6 +440,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         for (int q = 0; q < D * D; ++q) Si[2 + q] += Li[q];
         if (diffuse) Df[i] = add_scaled(Df[i], 1.0, Dfi);
       });
+
+  if (reactions) wall_f_t_.add_to(sim.solid_force, nt);
 
   // Sum the thread arrays, then the stress rate and the stable dt per particle.
   const Vec<D> gravity = sim.gravity;

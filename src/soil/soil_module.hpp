@@ -85,6 +85,7 @@ class SoilModule final : public Module<D> {
   ThreadArrays<Vec<D>> acc_t_;
   ThreadArrays<double> sca_t_;   // per particle: drho, max |mu|, then D*D of L
   ThreadArrays<Sym3> diff_t_;    // stress diffusion
+  ThreadArrays<Vec<D>> wall_f_t_;  // reaction on the solids (Simulation::solid_force)
 
   SoilParams p_;
   soil::DpConstants dp_;       // in force now (select_strength)
