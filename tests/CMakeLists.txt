@@ -33,7 +33,9 @@ talus_gtest(verification_tests verification
   verification/test_geostatic.cpp)
 if("soil" IN_LIST TALUS_MODULES)
   # talus fos on soil cases: Griffiths & Lane (1999) Example 1 and two 45 deg slopes, the CLI.
-  target_sources(verification_tests PRIVATE verification/test_slope_stability.cpp)
+  # Loads on walls from a soil column and a water tank.
+  target_sources(verification_tests PRIVATE verification/test_slope_stability.cpp
+                 verification/test_wall_force.cpp)
 endif()
 
 talus_gtest(validation_tests validation
