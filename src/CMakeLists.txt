@@ -9,6 +9,11 @@ target_include_directories(talus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tinyxml2::tinyxml2)
 target_compile_definitions(talus_core PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 
+# Pure rigid-body laws (mass properties; src/rigid/README.md), built whatever TALUS_MODULES
+# says: the unit tests use them, and the rigid/bodies module will link them.
+add_library(talus_rigid_laws STATIC rigid/mass_properties.cpp)
+target_link_libraries(talus_rigid_laws PUBLIC talus_core)
+
 # Physics modules: each directory builds talus_module_<name> and defines register_<name>().
 set(_register_decls "")
 set(_register_calls "")
@@ -32,7 +37,7 @@ add_library(talus_lib STATIC
   post/vtk_export.cpp
   post/slope_stability.cpp)
 target_include_directories(talus_lib PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(talus_lib PUBLIC talus_core ${HDF5_C_LIBRARIES})
+target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES})
 foreach(mod IN LISTS TALUS_MODULES)
   target_link_libraries(talus_lib PUBLIC talus_module_${mod})
 endforeach()
