@@ -9,9 +9,9 @@ target_include_directories(talus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tinyxml2::tinyxml2)
 target_compile_definitions(talus_core PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 
-# Pure rigid-body laws (mass properties; src/rigid/README.md), built whatever TALUS_MODULES
-# says: the unit tests use them, and the rigid/bodies module will link them.
-add_library(talus_rigid_laws STATIC rigid/mass_properties.cpp)
+# Pure rigid-body laws (mass properties, rigid motion; src/rigid/README.md), built whatever
+# TALUS_MODULES says: the unit tests use them, and the rigid/bodies module will link them.
+add_library(talus_rigid_laws STATIC rigid/mass_properties.cpp rigid/rigid_motion.cpp)
 target_link_libraries(talus_rigid_laws PUBLIC talus_core)
 
 # Physics modules: each directory builds talus_module_<name> and defines register_<name>().

@@ -1,5 +1,6 @@
 // Rigid bodies (src/rigid): exact mass properties against hand values, lattice particle sums
-// converging to them.
+// converging to them, and the rigid predictor-corrector on motions with known solutions (free
+// flight, constant loads, springs, torque-free and principal-axis spin in 3D).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "rigid/mass_properties.hpp"
+#include "rigid/rigid_motion.hpp"
 
 using namespace talus;
 using namespace talus::rigid;
@@ -45,6 +47,29 @@ void lattice(double dp, double rho, const Vec<D>& lo, const Vec<D>& hi, Inside i
         }
       }
 }
+
+// The angle of the rotation q a^-1 (rad): how far two orientations are apart.
+double angle_between(const Eigen::Quaterniond& q, const Eigen::Quaterniond& a) {
+  return q.angularDistance(a);
+}
+
+// One full step with loads evaluated at t^n and at the half step, as the core's time loop does.
+template <int D, class Loads>
+void step(RigidBody<D>& b, double dt, Loads loads) {
+  RigidBody<D> start;
+  rigid_predict(b, start, loads(b), dt);
+  rigid_correct(b, start, loads(b), dt);
+}
+
+// Deterministic step sizes in [0.5, 1.5] dt0 (a fixed linear congruential sequence).
+struct StepSizes {
+  double dt0;
+  unsigned s = 12345u;
+  double next() {
+    s = 1664525u * s + 1013904223u;
+    return dt0 * (0.5 + (s >> 8) / double(1u << 24));
+  }
+};
 
 }  // namespace
 
@@ -273,3 +298,330 @@ TEST(RigidMassParticles, DiscAndSphereConverge) {
   EXPECT_GT(oc3, 1.7);
 }
 
+// ---- Kinematics -----------------------------------------------------------------------------
+
+TEST(RigidKinematics, BodyPointsAndVelocitiesAgreeWithTheMotion) {
+  // 3D: a body turning at constant omega (world) has q(t) = exp(t omega) q0; central
+  // differences of body_points_to_world must give V + omega x r (error O(h^2)).
+  RigidBody<3> b;
+  b.x = Vec<3>(1, 2, 3);
+  b.v = Vec<3>(0.3, -0.2, 0.1);
+  b.omega = Vec<3>(0.7, -1.1, 0.4);
+  b.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Vec<3>(1, 2, 2).normalized()));
+  std::vector<Vec<3>> off{{0.1, 0.2, -0.3}, {-0.5, 0.0, 0.25}};
+  std::vector<Vec<3>> pos(2), vel(2), pp(2), pm(2), back(2);
+  body_points_to_world(b, off.data(), 2, pos.data(), vel.data());
+  world_points_to_body(b, pos.data(), 2, back.data());
+  const double h = 1e-5;
+  auto moved = [&](double t) {
+    RigidBody<3> c = b;
+    c.x += t * b.v;
+    c.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(t * b.omega.norm(), b.omega.normalized())) * b.orientation;
+    return c;
+  };
+  body_points_to_world(moved(h), off.data(), 2, pp.data());
+  body_points_to_world(moved(-h), off.data(), 2, pm.data());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT((back[i] - off[i]).norm(), 1e-15);
+    EXPECT_LT(((pp[i] - pm[i]) / (2 * h) - vel[i]).norm(), 1e-9);
+    EXPECT_LT((point_velocity<3>(b, pos[i] - b.x) - vel[i]).norm(), 1e-15);
+  }
+  // 2D: the same with theta(t) = theta0 + omega t.
+  RigidBody<2> d;
+  d.x = Vec<2>(1, 2);
+  d.v = Vec<2>(0.3, -0.2);
+  d.orientation = 0.4;
+  d.omega = -1.3;
+  std::vector<Vec<2>> o2{{0.1, 0.2}}, x2(1), v2(1), a2(1), b2(1);
+  body_points_to_world(d, o2.data(), 1, x2.data(), v2.data());
+  RigidBody<2> dp = d, dm = d;
+  dp.x += h * d.v;
+  dp.orientation += h * d.omega;
+  dm.x -= h * d.v;
+  dm.orientation -= h * d.omega;
+  body_points_to_world(dp, o2.data(), 1, a2.data());
+  body_points_to_world(dm, o2.data(), 1, b2.data());
+  EXPECT_LT(((a2[0] - b2[0]) / (2 * h) - v2[0]).norm(), 1e-9);
+}
+
+TEST(RigidKinematics, SumLoadsOfACouple) {
+  // Equal and opposite forces 2 m apart: no net force, torque = 2 m x 5 N about the centre.
+  RigidBody<2> b;
+  b.x = Vec<2>(3, 4);
+  std::vector<Vec<2>> pos{{2, 4}, {4, 4}}, f{{0, -5}, {0, 5}};
+  const auto L = sum_loads(b, pos.data(), f.data(), 2);
+  EXPECT_LT(L.force.norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(L.torque, 10.0);
+  RigidBody<3> c;
+  std::vector<Vec<3>> p3{{1, 0, 0}}, f3{{0, 2, 0}};
+  const auto L3 = sum_loads(c, p3.data(), f3.data(), 1);
+  EXPECT_EQ(L3.torque, Vec<3>(0, 0, 2));
+}
+
+TEST(RigidKinematics, MakeBodyFindsThePrincipalFrame) {
+  // A 1 x 2 x 3 box turned by R0: its world tensor R0 I_b R0^T must come back as principal
+  // moments M/12 (5, 10, 13) and an orientation that reproduces the world tensor.
+  auto mp = box_mass_properties<3>(Vec<3>(0, 0, 0), Vec<3>(1, 2, 3), MassSpec::density(500));
+  const Eigen::Matrix3d Ib = mp.inertia;
+  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(0.7, Vec<3>(1, -2, 0.5).normalized()).toRotationMatrix();
+  mp.inertia = R0 * Ib * R0.transpose();
+  const RigidBody<3> b = make_rigid_body<3>(mp);
+  const Eigen::Matrix3d R = rotation_matrix(b.orientation);
+  EXPECT_LT((R * b.inertia * R.transpose() - mp.inertia).norm(), 1e-12 * mp.inertia.norm());
+  EXPECT_NEAR(b.inertia(0, 0), 3000.0 / 12 * 5, 1e-10);
+  EXPECT_NEAR(b.inertia(2, 2), 3000.0 / 12 * 13, 1e-10);
+  EXPECT_EQ(b.inertia(0, 1), 0.0);
+  // An already diagonal tensor keeps the world axes.
+  const auto box = make_rigid_body<3>(box_mass_properties<3>(Vec<3>::Zero(), Vec<3>(1, 2, 3), MassSpec::density(1)));
+  EXPECT_EQ(box.orientation.coeffs(), Eigen::Quaterniond::Identity().coeffs());
+}
+
+// ---- Time integration: exact cases ----------------------------------------------------------
+
+TEST(RigidMotion, FreeFlight2DIsExactForVariableSteps) {
+  // Constant gravity, no torque: x = x0 + V0 t + g t^2/2, theta = theta0 + omega t, to
+  // round-off, after 5000 steps of random size.
+  RigidBody<2> b = make_rigid_body<2>(box_mass_properties<2>(Vec<2>(0, 0), Vec<2>(0.4, 0.2), MassSpec::density(2650)),
+                                      Vec<2>(3.0, 4.5), 2.5);
+  b.orientation = 0.3;
+  const RigidBody<2> b0 = b;
+  const Vec<2> g(0, -9.81);
+  StepSizes dts{1e-3};
+  double t = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const double dt = dts.next();
+    step(b, dt, [&](const RigidBody<2>& s) { return RigidLoads<2>{s.mass * g, 0.0}; });
+    t += dt;
+  }
+  const Vec<2> x = b0.x + b0.v * t + 0.5 * g * t * t;
+  EXPECT_LT((b.x - x).norm() / (x - b0.x).norm(), 1e-12);
+  EXPECT_LT((b.v - (b0.v + g * t)).norm() / (b0.v + g * t).norm(), 1e-12);
+  EXPECT_LT(rel(b.orientation - b0.orientation, b0.omega * t), 1e-12);
+  EXPECT_EQ(b.omega, b0.omega);
+}
+
+TEST(RigidMotion, ConstantForceAndTorque2DAreExact) {
+  RigidBody<2> b = make_rigid_body<2>(ball_mass_properties<2>(Vec<2>(1, 1), 0.3, MassSpec::density(2000)),
+                                      Vec<2>(-1.0, 0.5), 0.7);
+  const RigidBody<2> b0 = b;
+  const RigidLoads<2> L{Vec<2>(120.0, -40.0), -35.0};
+  StepSizes dts{2e-3};
+  double t = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double dt = dts.next();
+    step(b, dt, [&](const RigidBody<2>&) { return L; });
+    t += dt;
+  }
+  const Vec<2> x = b0.x + b0.v * t + 0.5 * L.force / b.mass * t * t;
+  const double th = b0.omega * t + 0.5 * L.torque / b.inertia * t * t;
+  EXPECT_LT((b.x - x).norm() / (x - b0.x).norm(), 1e-12);
+  EXPECT_LT(rel(b.orientation, th), 1e-12);
+  EXPECT_LT(rel(b.omega, b0.omega + L.torque / b.inertia * t), 1e-12);
+}
+
+TEST(RigidMotion, FreeFlight3DAndConstantTorqueOnASphere) {
+  // 3D centre under gravity: exact. A sphere (isotropic, so the drift is a single exact
+  // rotation) under a constant torque along its spin axis turns by omega0 t + T t^2 / (2 I).
+  auto b = make_rigid_body<3>(ball_mass_properties<3>(Vec<3>(0, 0, 1), 0.2, MassSpec::density(2650)),
+                              Vec<3>(1, -2, 3), Vec<3>(0.2, 0.4, -0.4));
+  const RigidBody<3> b0 = b;
+  const Vec<3> g(0, 0, -9.81);
+  const Vec<3> axis = b0.omega.normalized(), T = 0.8 * axis;
+  StepSizes dts{1e-3};
+  double t = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double dt = dts.next();
+    step(b, dt, [&](const RigidBody<3>& s) { return RigidLoads<3>{s.mass * g, T}; });
+    t += dt;
+  }
+  const double I = b.inertia(0, 0);
+  const Vec<3> x = b0.x + b0.v * t + 0.5 * g * t * t;
+  EXPECT_LT((b.x - x).norm() / (x - b0.x).norm(), 1e-12);
+  const double angle = b0.omega.norm() * t + 0.5 * T.norm() / I * t * t;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, axis));
+  EXPECT_LT(angle_between(b.orientation, q) / angle, 1e-12);
+  EXPECT_LT((b.omega - (b0.omega + T / I * t)).norm() / b.omega.norm(), 1e-12);
+}
+
+TEST(RigidMotion, PrincipalAxisSpinStaysExact) {
+  // An asymmetric body (the turned 1 x 2 x 3 box) spinning about a principal axis keeps
+  // spinning about it at the same rate: q(t) = exp(t omega) q0, omega constant, to round-off.
+  // The smallest and largest axes over 20,000 steps; the middle one (unstable: round-off grows
+  // like exp(lambda t)) over 2,000.
+  auto mp = box_mass_properties<3>(Vec<3>(0, 0, 0), Vec<3>(1, 2, 3), MassSpec::density(500));
+  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(0.7, Vec<3>(1, -2, 0.5).normalized()).toRotationMatrix();
+  mp.inertia = R0 * mp.inertia * R0.transpose();
+  for (int axis = 0; axis < 3; ++axis) {
+    RigidBody<3> b = make_rigid_body<3>(mp);
+    const Vec<3> e = rotation_matrix(b.orientation).col(axis);  // principal axis, world frame
+    b.omega = 3.0 * e;
+    const RigidBody<3> b0 = b;
+    const int n = axis == 1 ? 2000 : 20000;
+    const double dt = 1e-3;
+    for (int k = 0; k < n; ++k) step(b, dt, [](const RigidBody<3>&) { return RigidLoads<3>{}; });
+    const double t = n * dt;
+    const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(3.0 * t, e)) * b0.orientation;
+    std::printf("principal spin about axis %d: angle err %.2e rad over %.0f rad, |d omega| %.2e\n", axis,
+                angle_between(b.orientation, q), 3.0 * t, (b.omega - b0.omega).norm());
+    EXPECT_LT(angle_between(b.orientation, q), 1e-12 * 3.0 * t) << axis;
+    EXPECT_LT((b.omega - b0.omega).norm(), 1e-12 * 3.0) << axis;
+  }
+}
+
+// ---- Time integration: order and long-time behaviour ----------------------------------------
+
+namespace {
+
+// 2D spring F = -k x and torsion spring T = -kappa theta, w^2 = k/M = kappa/I; from x = (1, 0.5),
+// theta = 0.4 at rest to time T with n equal steps. Returns the errors against
+// x(T) = x0 cos(wT), theta(T) = theta0 cos(wT), and the largest relative energy error.
+struct SpringResult {
+  double ex, eth, energy;
+};
+SpringResult springs2d(double T, int n) {
+  const double w = 2.0;
+  RigidBody<2> b = make_rigid_body<2>(box_mass_properties<2>(Vec<2>(-0.5, -0.25), Vec<2>(0.5, 0.25), MassSpec::density(1000)));
+  const double k = w * w * b.mass, kappa = w * w * b.inertia;
+  const Vec<2> x0(1, 0.5);
+  b.x = x0;
+  b.orientation = 0.4;
+  auto energy = [&](const RigidBody<2>& s) {
+    return kinetic_energy(s) + 0.5 * k * s.x.squaredNorm() + 0.5 * kappa * s.orientation * s.orientation;
+  };
+  const double e0 = energy(b);
+  double emax = 0;
+  const double dt = T / n;
+  for (int i = 0; i < n; ++i) {
+    step(b, dt, [&](const RigidBody<2>& s) { return RigidLoads<2>{-k * s.x, -kappa * s.orientation}; });
+    emax = std::max(emax, std::abs(energy(b) - e0) / e0);
+  }
+  return {(b.x - x0 * std::cos(w * T)).norm(), std::abs(b.orientation - 0.4 * std::cos(w * T)), emax};
+}
+
+// 3D compound pendulum about its fixed centre: gravity M g acts at the body point b_off, so
+// T = (R b_off) x M g, potential U = -M g . (R b_off). Asymmetric body (1 x 2 x 3 box, turned).
+struct PendulumResult {
+  Eigen::Quaterniond q;
+  Vec<3> omega;
+  double energy;  // largest relative energy error
+};
+PendulumResult pendulum3d(double T, int n) {
+  auto mp = box_mass_properties<3>(Vec<3>(0, 0, 0), Vec<3>(0.1, 0.2, 0.3), MassSpec::density(1000));
+  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(0.7, Vec<3>(1, -2, 0.5).normalized()).toRotationMatrix();
+  mp.inertia = R0 * mp.inertia * R0.transpose();
+  RigidBody<3> b = make_rigid_body<3>(mp, Vec<3>::Zero(), Vec<3>(1.0, -2.0, 3.0));
+  const Vec<3> off = rotation_matrix(b.orientation).transpose() * Vec<3>(0.03, 0.01, -0.05);  // body frame
+  const Vec<3> g(0, 0, -9.81);
+  auto loads = [&](const RigidBody<3>& s) {
+    return RigidLoads<3>{Vec<3>::Zero(), (rotation_matrix(s.orientation) * off).cross(s.mass * g)};
+  };
+  auto energy = [&](const RigidBody<3>& s) {
+    return kinetic_energy(s) - s.mass * g.dot(rotation_matrix(s.orientation) * off);
+  };
+  const double e0 = energy(b);
+  double emax = 0;
+  const double dt = T / n;
+  for (int i = 0; i < n; ++i) {
+    step(b, dt, loads);
+    emax = std::max(emax, std::abs(energy(b) - e0) / std::abs(e0));
+  }
+  return {b.orientation, b.omega, emax};
+}
+
+}  // namespace
+
+TEST(RigidMotion, SpringsAreSecondOrder2D) {
+  const double T = 10.0;
+  const auto a = springs2d(T, 1000), b = springs2d(T, 2000), c = springs2d(T, 4000);
+  std::printf("2D springs  x err %.3e %.3e %.3e  theta err %.3e %.3e %.3e\n", a.ex, b.ex, c.ex, a.eth, b.eth, c.eth);
+  EXPECT_NEAR(a.ex / b.ex, 4.0, 0.1);
+  EXPECT_NEAR(b.ex / c.ex, 4.0, 0.1);
+  EXPECT_NEAR(a.eth / b.eth, 4.0, 0.1);
+  EXPECT_NEAR(b.eth / c.eth, 4.0, 0.1);
+  EXPECT_LT(a.ex, 1e-3);
+}
+
+TEST(RigidMotion, SpringEnergyStaysBounded2D) {
+  // 100 steps per period: the energy error oscillates with amplitude (w dt)^2 / 4 (as for the
+  // core's integrator) and does not grow over 1000 periods.
+  const double period = kPi;  // w = 2
+  const auto first = springs2d(10 * period, 1000), all = springs2d(1000 * period, 100000);
+  const double wdt = 2.0 * period / 100;
+  std::printf("2D spring energy error: first 10 periods %.4e, 1000 periods %.4e, (w dt)^2/4 = %.4e\n",
+              first.energy, all.energy, 0.25 * wdt * wdt);
+  EXPECT_LT(all.energy, 1.01 * first.energy);
+  EXPECT_LT(all.energy, 0.26 * wdt * wdt);
+}
+
+TEST(RigidMotion, Pendulum3DIsSecondOrderAndItsEnergyBounded) {
+  // Errors against a run with dt/32 (its own error is 1/1024 of the coarsest).
+  const double T = 2.0;
+  const auto ref = pendulum3d(T, 64000);
+  double eq[3], ew[3];
+  int k = 0;
+  for (int n : {2000, 4000, 8000}) {
+    const auto r = pendulum3d(T, n);
+    eq[k] = angle_between(r.q, ref.q);
+    ew[k] = (r.omega - ref.omega).norm() / ref.omega.norm();
+    ++k;
+  }
+  std::printf("3D pendulum orientation err %.3e %.3e %.3e  omega err %.3e %.3e %.3e\n", eq[0], eq[1], eq[2],
+              ew[0], ew[1], ew[2]);
+  EXPECT_NEAR(eq[0] / eq[1], 4.0, 0.3);
+  EXPECT_NEAR(eq[1] / eq[2], 4.0, 0.3);
+  EXPECT_NEAR(ew[0] / ew[1], 4.0, 0.3);
+  EXPECT_NEAR(ew[1] / ew[2], 4.0, 0.3);
+  // Energy: the largest error over 20 s is no more than 1.2x that over the first 2 s.
+  const auto shortrun = pendulum3d(2.0, 2000), longrun = pendulum3d(20.0, 20000);
+  std::printf("3D pendulum energy error: 2 s %.3e, 20 s %.3e\n", shortrun.energy, longrun.energy);
+  EXPECT_LT(longrun.energy, 1.2 * shortrun.energy);
+}
+
+TEST(RigidMotion, TorqueFreeAsymmetricSpin3D) {
+  // A 1 x 2 x 3 box (turned) spinning about no principal axis, |omega| = 2.7 rad/s, 100,000
+  // steps of 1 ms (about 43 turns). The drift keeps L (world) exactly but for round-off, which
+  // the omega -> pi -> omega conversion of each step accumulates (measured 7.5e-12 over the
+  // 100,000 steps; asserted below 2e-16 per step). The kinetic energy error is the
+  // splitting's bounded O(dt^2) oscillation: measured 5.1e-9, asserted below 1e-8, no larger
+  // over 100 s than over the first 10 s (to 1 %), and divided by 4 (+-0.3) on halving dt.
+  auto run = [](double dt, int n, double& dL, double& dE) {
+    auto mp = box_mass_properties<3>(Vec<3>(0, 0, 0), Vec<3>(1, 2, 3), MassSpec::density(500));
+    const Eigen::Matrix3d R0 = Eigen::AngleAxisd(0.7, Vec<3>(1, -2, 0.5).normalized()).toRotationMatrix();
+    mp.inertia = R0 * mp.inertia * R0.transpose();
+    RigidBody<3> b = make_rigid_body<3>(mp, Vec<3>::Zero(), Vec<3>(2.0, 1.0, -1.5));
+    const Vec<3> L0 = angular_momentum(b);
+    const double E0 = kinetic_energy(b);
+    dL = dE = 0;
+    for (int i = 0; i < n; ++i) {
+      step(b, dt, [](const RigidBody<3>&) { return RigidLoads<3>{}; });
+      dL = std::max(dL, (angular_momentum(b) - L0).norm() / L0.norm());
+      dE = std::max(dE, std::abs(kinetic_energy(b) - E0) / E0);
+    }
+  };
+  double dL0, dE0, dL1, dE1, dL2, dE2;
+  run(1e-3, 10000, dL0, dE0);
+  run(1e-3, 100000, dL1, dE1);
+  run(5e-4, 200000, dL2, dE2);
+  std::printf("3D torque-free: |dL|/|L| %.2e %.2e  |dE|/E %.3e (10 s) %.3e %.3e\n", dL1, dL2, dE0, dE1, dE2);
+  EXPECT_LT(dL1, 2e-16 * 100000);
+  EXPECT_LT(dL2, 2e-16 * 200000);
+  EXPECT_LT(dE1, 1e-8);
+  EXPECT_LT(dE1, 1.01 * dE0);
+  EXPECT_NEAR(dE1 / dE2, 4.0, 0.3);
+}
+
+TEST(RigidMotion, StepsAreTimeReversible3D) {
+  // Drift-kick-drift is symmetric: n steps of dt then n of -dt return to the start (pendulum).
+  auto mp = box_mass_properties<3>(Vec<3>(0, 0, 0), Vec<3>(0.1, 0.2, 0.3), MassSpec::density(1000));
+  RigidBody<3> b = make_rigid_body<3>(mp, Vec<3>(0.1, 0, 0), Vec<3>(1.0, -2.0, 3.0));
+  const RigidBody<3> b0 = b;
+  const Vec<3> off(0.03, 0.01, -0.05), g(0, 0, -9.81);
+  auto loads = [&](const RigidBody<3>& s) {
+    return RigidLoads<3>{s.mass * g, (rotation_matrix(s.orientation) * off).cross(s.mass * g)};
+  };
+  for (int i = 0; i < 1000; ++i) step(b, 1e-3, loads);
+  for (int i = 0; i < 1000; ++i) step(b, -1e-3, loads);
+  EXPECT_LT((b.x - b0.x).norm(), 1e-12);
+  EXPECT_LT(angle_between(b.orientation, b0.orientation), 1e-11);
+  EXPECT_LT((b.omega - b0.omega).norm() / b0.omega.norm(), 1e-11);
+}
