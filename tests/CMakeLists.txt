@@ -60,6 +60,11 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/resume_check.py
             $<TARGET_FILE:talus>)
   set_tests_properties(resume_after_sigkill PROPERTIES LABELS verification)
+  # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
+  add_test(NAME full_disk_stops_cleanly
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/full_disk_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(full_disk_stops_cleanly PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
   add_test(NAME tcase1_collapse_dp4mm
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase1_check.py
             $<TARGET_FILE:talus> --dp 0.004)

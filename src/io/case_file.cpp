@@ -55,10 +55,8 @@ std::vector<Eigen::Vector3d> unflat3(const std::vector<double>& f) {
 
 void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedParticles& gp) {
   const std::string path = outdir + "/case.h5";
-  const std::string tmp = path + ".tmp";
   const std::size_t n = gp.size();
-  {
-    H5File f(tmp, H5File::Mode::Create);
+  write_h5_atomic(path, [&](H5File& f) {
     f.attr("", "format", std::string("talus-case"));
     f.attr("", "format_version", 1L);
     f.attr("", "name", cd.name);
@@ -89,9 +87,7 @@ void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedPar
     std::string names;
     for (const auto& m : cd.materials) names += (names.empty() ? "" : ",") + m.name;
     f.attr("particles", "materials", names);
-    f.close();
-  }
-  commit_file(tmp, path);
+  });
 
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n"

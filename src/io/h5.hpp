@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,22 @@ class H5File {
 void commit_file(const std::string& tmp, const std::string& path);
 // Writes text to path atomically (tmp + fsync + rename).
 void write_text_atomic(const std::string& path, const std::string& text);
+
+// Creates path + ".tmp", lets write(H5File&) fill it, closes and commits it. If anything throws
+// (a full disk, an HDF5 error), the partial .tmp is removed before the exception goes on, so a
+// failed write neither leaves a half file nor keeps the space it took.
+template <class Write>
+void write_h5_atomic(const std::string& path, Write&& write) {
+  const std::string tmp = path + ".tmp";
+  try {
+    H5File f(tmp, H5File::Mode::Create);
+    write(f);
+    f.close();
+    commit_file(tmp, path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
 
 }  // namespace talus

@@ -95,9 +95,7 @@ SnapshotEntry write_snapshot(Simulation<D>& sim, const std::string& outdir, int 
   e.step = sim.step;
   e.file = snapshot_name(index);
   const std::string path = outdir + "/" + e.file;
-  const std::string tmp = path + ".tmp";
-  {
-    H5File f(tmp, H5File::Mode::Create);
+  write_h5_atomic(path, [&](H5File& f) {
     f.attr("", "format", std::string("talus-snapshot"));
     f.attr("", "format_version", 1L);
     f.attr("", "time", sim.time);
@@ -114,9 +112,7 @@ SnapshotEntry write_snapshot(Simulation<D>& sim, const std::string& outdir, int 
       names += (names.empty() ? "" : ",") + g->name();
     }
     f.attr("", "groups", names);
-    f.close();
-  }
-  commit_file(tmp, path);
+  });
   return e;
 }
 
@@ -124,18 +120,14 @@ template <int D>
 SnapshotGroup write_solids(const Simulation<D>& sim, const std::string& outdir) {
   std::filesystem::create_directories(outdir + "/parts");
   const std::string path = outdir + "/parts/solid.h5";
-  const std::string tmp = path + ".tmp";
   SnapshotGroup sg;
-  {
-    H5File f(tmp, H5File::Mode::Create);
+  write_h5_atomic(path, [&](H5File& f) {
     f.attr("", "format", std::string("talus-solids"));
     f.attr("", "dim", static_cast<long>(D));
     // Copy: write_group takes a mutable set for its typed lookups.
     auto& s = const_cast<ParticleSet<D>&>(sim.solids);
     sg = write_group<D>(f, s, {"normal"});
-    f.close();
-  }
-  commit_file(tmp, path);
+  });
   // Solids carry no meaningful density or mass of their own: show only what identifies them.
   sg.fields = {{"id", 1, "UInt", 4}, {"mat", 1, "UInt", 4}, {"normal", 3, "Float", 8}};
   return sg;
