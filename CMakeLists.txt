@@ -13,6 +13,7 @@ endif()
 option(TALUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
 # Physics modules: each is a plug-in; a build without one has no trace of it (ARCHITECTURE.md).
 set(TALUS_MODULES "fluid;soil" CACHE STRING "Physics modules to build (semicolon-separated)")
 
@@ -30,7 +31,23 @@ if(TALUS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(TALUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TALUS_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Everything gets the coverage the fuzzer steers by, and ASan + UBSan to catch what it finds.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
+
+if(TALUS_FUZZ)
+  add_executable(fuzz_case_reader tests/fuzz/fuzz_case_reader.cpp)
+  target_link_libraries(fuzz_case_reader PRIVATE talus_lib)
+  target_link_options(fuzz_case_reader PRIVATE -fsanitize=fuzzer)
+endif()
 
 if(TALUS_BUILD_TESTS)
   enable_testing()

@@ -312,7 +312,23 @@ std::string xml_error(const tinyxml2::XMLDocument& doc) {
   }
   std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
   const auto colon = detail.find(": ");  // "...: XMLElement name=constants"
-  detail = colon == std::string::npos ? "" : ", " + detail.substr(colon + 2);
+  detail = colon == std::string::npos ? "" : detail.substr(colon + 2);
+  // TinyXML2 quotes the raw text it stopped at, which may span lines or hold control bytes:
+  // keep the message one line (the CLI's promise) and short. Found by the fuzz target.
+  constexpr std::size_t kMaxDetail = 60;
+  std::string clean;
+  for (char ch : detail) {
+    if (clean.size() >= kMaxDetail) {
+      // Do not cut a UTF-8 sequence: drop its continuation bytes and its lead byte.
+      while (!clean.empty() && (static_cast<unsigned char>(clean.back()) & 0xC0) == 0x80) clean.pop_back();
+      if (!clean.empty() && static_cast<unsigned char>(clean.back()) >= 0xC0) clean.pop_back();
+      clean += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(ch);
+    clean += u < 0x20 || u == 0x7f ? ' ' : ch;
+  }
+  detail = clean.empty() ? "" : ", " + clean;
   return std::string(what) + " (" + doc.ErrorName() + detail + ")";
 }
 
