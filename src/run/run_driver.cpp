@@ -150,7 +150,7 @@ std::string resume_state(Simulation<D>& sim, const std::string& out, std::vector
   restore_snapshot(sim, snap, last);
   for (std::size_t k = 0; k < files.size(); ++k) {
     const std::string rel = "parts/" + fs::path(files[k]).filename().string();
-    char expect[32];
+    char expect[48];  // "parts/part_" + up to 20 digits + ".h5"
     std::snprintf(expect, sizeof expect, "parts/part_%04zu.h5", k);
     if (rel != expect) throw InputError(out + ": snapshots are not numbered 0.." + std::to_string(files.size() - 1) + " (found " + rel + ")");
     entries.push_back(describe_snapshot(out, rel, static_cast<int>(k)));
