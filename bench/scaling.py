@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Time per particle-step against problem size (issue "Fast", item 2: constant within 20 % from
+10 thousand to 1 million particles).
+
+Generates the dam break (xml_cases/dambreak2d.xml) at several dp, from about 6,000 to about
+1,000,000 particles (walls included), and runs each for about --particle-steps particle-steps
+(at least 40 steps; tmax scaled with dp, since dt is proportional to dp) with --threads threads,
+--repeat times, keeping the median wall time. Prints, from run.log:
+particles, steps, wall time, ns per particle-step, particle-steps per second, bytes per
+particle of the particle columns and of the whole process, and the ratio of ns per
+particle-step to the smallest case's. The first steps of a dam break are its most regular
+(particles still on the lattice), the same at every size.
+
+  bench/scaling.py [--dps 0.02,0.01,0.005,0.0025,0.0015] [--particle-steps 4e7] [--repeat 3]
+"""
+import argparse
+import os
+import re
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DT_PER_DP = 3.2e-5 / 0.01  # s per m of dp: the dam break's dt at dp = 0.01 m is about 3.2e-5 s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dps", default="0.02,0.01,0.005,0.0025,0.0015")
+    ap.add_argument("--particle-steps", type=float, default=4e7)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
+    args = ap.parse_args()
+    xml = open(os.path.join(ROOT, "xml_cases", "dambreak2d.xml")).read()
+    work = tempfile.mkdtemp(prefix="talus_scaling_")
+    rows = []
+    for dp in args.dps.split(","):
+        d = os.path.join(work, "dp" + dp)
+        case = d + ".xml"
+        open(case, "w").write(re.sub(r'(<constants\b[^>]*?\bdp\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % dp, xml, count=1))
+        subprocess.run([args.talus, "gencase", case, d], check=True, stdout=subprocess.DEVNULL)
+        n = int(re.search(r"continuum (\d+), solid (\d+)", subprocess.run(
+            [args.talus, "gencase", case, d, "--force"], check=True, capture_output=True, text=True).stdout).group(1))
+        steps = max(40, int(args.particle_steps / n))
+        tmax = steps * DT_PER_DP * float(dp)
+        logs = []
+        for _ in range(args.repeat):
+            subprocess.run([args.talus, "run", d, "--quiet", "--tmax", "%.6g" % tmax, "--threads", str(args.threads)],
+                           check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            log = open(os.path.join(d, "run.log")).read()
+            logs.append((float(re.search(r"wall time = ([0-9.eE+-]+) s", log).group(1)), log))
+        log = sorted(logs)[len(logs) // 2][1]
+        g = lambda p: float(re.search(p, log).group(1))  # noqa: E731
+        rows.append({"dp": dp, "n": int(g(r"particles = ([0-9]+)")), "steps": int(g(r"steps = ([0-9]+)")),
+                     "wall": g(r"wall time = ([0-9.eE+-]+) s"), "ns": g(r"ns per particle-step = ([0-9.eE+-]+)"),
+                     "pss": g(r"particle-steps/s = ([0-9.eE+-]+)"), "store": int(g(r"\(([0-9]+) bytes/particle\)")),
+                     "rss": int(g(r"\(([0-9]+) bytes/particle incl"))})
+        r = rows[-1]
+        print("dp %s: %d particles, %d steps, %.2f s, %.0f ns/particle-step" % (dp, r["n"], r["steps"], r["wall"], r["ns"]), flush=True)
+    base = rows[0]["ns"]
+    print("| dp (m) | particles | steps | wall (s) | ns / particle-step | M particle-steps/s | B/particle (columns) | B/particle (process) | ns ratio |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %s | %d | %d | %.2f | %.0f | %.2f | %d | %d | %.2f |" % (r["dp"], r["n"], r["steps"], r["wall"], r["ns"],
+              r["pss"] * 1e-6, r["store"], r["rss"], r["ns"] / base))
+    print("runs in %s" % work)
+
+
+if __name__ == "__main__":
+    main()
