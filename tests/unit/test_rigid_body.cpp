@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -254,6 +256,30 @@ BallErrors ball_lattice_errors(double R, double dp) {
 
 }  // namespace
 
+
+// Lattice sums of a disc (D = 2) or sphere (D = 3) of radius 1 at dp = 1/n for each n: every
+// sample within 0.6 (dp/R)^1.5 (M, centre) and 1.2 (dp/R)^1.5 (I), and the least-squares order
+// of the RMS errors above min_order.
+template <int D>
+void check_ball_convergence(const char* label, std::initializer_list<int> ns, double min_order) {
+  std::vector<double> dps, m2, i2, c2;
+  for (int n : ns) {
+    const double dp = 1.0 / n, bound = std::pow(dp, 1.5);
+    const BallErrors e = ball_lattice_errors<D>(1.0, dp);
+    std::printf("%s dp/R = 1/%-4d max |dM|/M %.2e |dI|/I %.2e |dc|/R %.2e   rms %.2e %.2e %.2e\n", label, n,
+                e.max_m, e.max_i, e.max_c, e.rms_m, e.rms_i, e.rms_c);
+    EXPECT_LT(e.max_m, 0.6 * bound) << n;
+    EXPECT_LT(e.max_i, 1.2 * bound) << n;
+    EXPECT_LT(e.max_c, 0.6 * bound) << n;
+    dps.push_back(dp), m2.push_back(e.rms_m), i2.push_back(e.rms_i), c2.push_back(e.rms_c);
+  }
+  const double om = observed_order(dps, m2), oi = observed_order(dps, i2), oc = observed_order(dps, c2);
+  std::printf("%s observed order (rms): M %.2f  I %.2f  c %.2f\n", label, om, oi, oc);
+  EXPECT_GT(om, min_order);
+  EXPECT_GT(oi, min_order);
+  EXPECT_GT(oc, min_order);
+}
+
 TEST(RigidMassParticles, DiscAndSphereConverge) {
   // Curved shapes keep the staircase error of their boundary, irregular in dp for one centre
   // (lattice-point counting, the Gauss circle problem), so each dp is sampled at 16 centres
@@ -264,38 +290,8 @@ TEST(RigidMassParticles, DiscAndSphereConverge) {
   // least-squares order of the RMS series above 1.35 (2D) and 1.7 (3D). Measured orders: disc
   // 1.50 (M), 1.54 (I), 1.54 (centre) over dp = R/10 .. R/160 (RMS |dI|/I 1.4e-2 .. 1.9e-4);
   // sphere 1.99, 1.91, 1.93 over R/8 .. R/32 (RMS |dI|/I 8.8e-3 .. 6.3e-4).
-  std::vector<double> dps, m2, i2, c2;
-  for (int n : {10, 20, 40, 80, 160}) {
-    const double dp = 1.0 / n, bound = std::pow(dp, 1.5);
-    const BallErrors e = ball_lattice_errors<2>(1.0, dp);
-    std::printf("disc   dp/R = 1/%-4d max |dM|/M %.2e |dI|/I %.2e |dc|/R %.2e   rms %.2e %.2e %.2e\n", n,
-                e.max_m, e.max_i, e.max_c, e.rms_m, e.rms_i, e.rms_c);
-    EXPECT_LT(e.max_m, 0.6 * bound) << n;
-    EXPECT_LT(e.max_i, 1.2 * bound) << n;
-    EXPECT_LT(e.max_c, 0.6 * bound) << n;
-    dps.push_back(dp), m2.push_back(e.rms_m), i2.push_back(e.rms_i), c2.push_back(e.rms_c);
-  }
-  const double om2 = observed_order(dps, m2), oi2 = observed_order(dps, i2), oc2 = observed_order(dps, c2);
-  std::printf("disc   observed order (rms): M %.2f  I %.2f  c %.2f\n", om2, oi2, oc2);
-  EXPECT_GT(om2, 1.35);
-  EXPECT_GT(oi2, 1.35);
-  EXPECT_GT(oc2, 1.35);
-  dps.clear(), m2.clear(), i2.clear(), c2.clear();
-  for (int n : {8, 16, 32}) {
-    const double dp = 1.0 / n, bound = std::pow(dp, 1.5);
-    const BallErrors e = ball_lattice_errors<3>(1.0, dp);
-    std::printf("sphere dp/R = 1/%-4d max |dM|/M %.2e |dI|/I %.2e |dc|/R %.2e   rms %.2e %.2e %.2e\n", n,
-                e.max_m, e.max_i, e.max_c, e.rms_m, e.rms_i, e.rms_c);
-    EXPECT_LT(e.max_m, 0.6 * bound) << n;
-    EXPECT_LT(e.max_i, 1.2 * bound) << n;
-    EXPECT_LT(e.max_c, 0.6 * bound) << n;
-    dps.push_back(dp), m2.push_back(e.rms_m), i2.push_back(e.rms_i), c2.push_back(e.rms_c);
-  }
-  const double om3 = observed_order(dps, m2), oi3 = observed_order(dps, i2), oc3 = observed_order(dps, c2);
-  std::printf("sphere observed order (rms): M %.2f  I %.2f  c %.2f\n", om3, oi3, oc3);
-  EXPECT_GT(om3, 1.7);
-  EXPECT_GT(oi3, 1.7);
-  EXPECT_GT(oc3, 1.7);
+  check_ball_convergence<2>("disc  ", {10, 20, 40, 80, 160}, 1.35);
+  check_ball_convergence<3>("sphere", {8, 16, 32}, 1.7);
 }
 
 // ---- Kinematics -----------------------------------------------------------------------------
