@@ -17,9 +17,12 @@ import argparse
 import os
 import re
 import subprocess
+import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from case_xml import set_attr  # noqa: E402
 DT_PER_DP = 3.2e-5 / 0.01  # s per m of dp: the dam break's dt at dp = 0.01 m is about 3.2e-5 s
 
 
@@ -37,7 +40,7 @@ def main():
     for dp in args.dps.split(","):
         d = os.path.join(work, "dp" + dp)
         case = d + ".xml"
-        open(case, "w").write(re.sub(r'(<constants\b[^>]*?\bdp\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % dp, xml, count=1))
+        open(case, "w").write(set_attr(xml, "constants", "dp", dp))
         subprocess.run([args.talus, "gencase", case, d], check=True, stdout=subprocess.DEVNULL)
         n = int(re.search(r"continuum (\d+), solid (\d+)", subprocess.run(
             [args.talus, "gencase", case, d, "--force"], check=True, capture_output=True, text=True).stdout).group(1))

@@ -27,17 +27,11 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from case_xml import set_attr  # noqa: E402
 ANALYSIS = os.path.join(ROOT, "tools", "tcase1_analysis.py")
 DEFAULT_CASE = os.path.join(ROOT, "xml_cases", "tcase1_granular_collapse_E084.xml")
 REF_RUNOUT = 0.43  # m
-
-
-def with_dp(xml, dp):
-    """The case text with the dp attribute of <constants> replaced."""
-    pat = re.compile(r'(<constants\b[^>]*?\bdp\s*=\s*")([^"]*)(")', re.S)
-    if len(pat.findall(xml)) != 1:
-        sys.exit("bench/tcase1.py: error: the case has no single <constants dp=\"...\"> to replace")
-    return pat.sub(lambda m: m.group(1) + dp + m.group(3), xml)
 
 
 def parse_log(path):
@@ -61,7 +55,7 @@ def run_one(args, xml, dp):
     case = os.path.join(args.outdir, f"tcase1_{tag}.xml")
     out = os.path.join(args.outdir, tag)
     with open(case, "w") as f:
-        f.write(with_dp(xml, dp))
+        f.write(set_attr(xml, "constants", "dp", dp))
     g = subprocess.run([args.talus, "gencase", case, out, "--force"], capture_output=True, text=True)
     if g.returncode != 0:
         return {"dp": dp, "dir": out, "error": f"gencase failed: {(g.stderr or g.stdout).strip().splitlines()[-1:]}"}

@@ -14,12 +14,13 @@ Bishop FoS, SPH FoS and its bracket, the error, the number of runs and their tot
 import argparse
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from case_xml import get_attr, set_attr  # noqa: E402
 SWEEP = os.path.join(ROOT, "tools", "srf_sweep.py")
 CASES = {"10": "tcase2_cohesive_slope.xml", "5": "tcase2_cohesive_slope_H5.xml"}
 
@@ -39,10 +40,10 @@ def main():
     for h in args.slopes.split(","):
         for dp in args.dps.split(","):
             xml = open(os.path.join(ROOT, "xml_cases", CASES[h])).read()
-            xml = re.sub(r'(<constants\b[^>]*?\bdp\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % dp, xml, count=1)
+            xml = set_attr(xml, "constants", "dp", dp)
             if args.cone:
-                xml = re.sub(r'(\scone\s*=\s*")[^"]*(")', r"\g<1>%s\g<2>" % args.cone, xml, count=1)
-            cone = re.search(r'\scone\s*=\s*"([^"]*)"', xml).group(1)
+                xml = set_attr(xml, "soil", "cone", args.cone)
+            cone = get_attr(xml, "soil", "cone") or "plane-strain"
             d = os.path.join(out, "H%s_dp%s_%s" % (h, dp, cone))
             os.makedirs(d, exist_ok=True)
             case = os.path.join(d, "case.xml")

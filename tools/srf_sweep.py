@@ -40,31 +40,15 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from case_xml import CaseXmlError, set_attr  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_TALUS = os.path.join(ROOT, "build", "release", "talus")
 
 
 class SweepError(Exception):
     pass
-
-
-def set_attr(xml, tag, attr, value):
-    """The case text with attribute `attr` of the single element <tag> set to `value`
-    (elements inside comments do not count)."""
-    comments = [(m.start(), m.end()) for m in re.finditer(r"<!--.*?-->", xml, re.S)]
-    found = [m for m in re.finditer(r"<%s\b[^>]*>" % tag, xml, re.S)
-             if not any(a <= m.start() < b for a, b in comments)]
-    if len(found) != 1:
-        raise SweepError("the case needs exactly one <%s> element, found %d" % (tag, len(found)))
-    m = found[0]
-    elem = m.group(0)
-    apat = re.compile(r'(\s%s\s*=\s*")([^"]*)(")' % re.escape(attr))
-    if apat.search(elem):
-        new = apat.sub(lambda a: a.group(1) + value + a.group(3), elem)
-    else:
-        close = "/>" if elem.endswith("/>") else ">"
-        new = elem[: -len(close)].rstrip() + ' %s="%s"%s' % (attr, value, close)
-    return xml[: m.start()] + new + xml[m.end():]
 
 
 def read_probes(path):
@@ -258,7 +242,7 @@ def main():
         else:
             print("SPH FoS = %.4f +- %.4f (largest standing SRF %.4f, smallest failed %.4f)"
                   % (fos, 0.5 * (hi - lo), lo, hi))
-    except (SweepError, OSError, ValueError) as e:
+    except (SweepError, CaseXmlError, OSError, ValueError) as e:
         sys.exit("srf_sweep.py: error: %s" % e)
 
 

@@ -28,6 +28,8 @@ import h5py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from case_xml import set_attr  # noqa: E402
 SKIP = 77
 
 
@@ -49,7 +51,7 @@ def main():
     work = tempfile.mkdtemp(prefix="talus_fulldisk_work_")
     try:
         xml = open(os.path.join(ROOT, "xml_cases", "dambreak2d.xml")).read()
-        xml = re.sub(r'(<constants\b[^>]*?\bdp\s*=\s*")[^"]*(")', r"\g<1>0.02\g<2>", xml, count=1)
+        xml = set_attr(xml, "constants", "dp", "0.02")
         case = os.path.join(work, "db.xml")
         open(case, "w").write(xml)
         out = os.path.join(mnt, "db")
