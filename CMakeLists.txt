@@ -15,7 +15,7 @@ option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
 # Physics modules: each is a plug-in; a build without one has no trace of it (ARCHITECTURE.md).
-set(TALUS_MODULES "fluid;soil" CACHE STRING "Physics modules to build (semicolon-separated)")
+set(TALUS_MODULES "fluid;soil;rigid" CACHE STRING "Physics modules to build (semicolon-separated)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)

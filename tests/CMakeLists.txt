@@ -38,6 +38,10 @@ if("soil" IN_LIST TALUS_MODULES)
   target_sources(verification_tests PRIVATE verification/test_slope_stability.cpp
                  verification/test_wall_force.cpp)
 endif()
+if("soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
+  # Rocks as rigid bodies in soil and fluid: free flight, momentum, rest, burial, impact.
+  target_sources(verification_tests PRIVATE verification/test_rigid_coupling.cpp)
+endif()
 
 talus_gtest(validation_tests validation
   validation/test_dambreak.cpp)

@@ -161,6 +161,21 @@ int cmd_gencase(int argc, char** argv) {
               gp.domain_hi[0], gp.domain_hi[1], D == 3 ? ", " : "",
               D == 3 ? std::to_string(gp.domain_hi[2]).c_str() : "",
               cd.domain_given ? "" : " (particles' bounding box + 2h)");
+  if (!gp.bodies.empty()) {
+    // As DualSPHysics' GenCase reports its floatings: mass, centre and inertia of each body,
+    // from the shape (used by the run) and from the particles (for comparison).
+    std::printf("rigid bodies: %zu (mass%s, centre, inertia%s: shape exact | particle sums)\n",
+                gp.bodies.size(), D == 2 ? " per m" : "", D == 2 ? " about z" : " trace");
+    for (const auto& b : gp.bodies) {
+      const double I = D == 2 ? b.inertia(2, 2) : b.inertia.trace();
+      const double Ip = D == 2 ? b.particle_inertia(2, 2) : b.particle_inertia.trace();
+      std::printf("  %-16s %-12s %5zu particles  M %.6g kg  c (%.6g, %.6g%s%s) | (%.6g, %.6g)  "
+                  "I %.6g | %.6g\n",
+                  b.name.c_str(), cd.materials[b.material].name.c_str(), b.particles, b.mass,
+                  b.com[0], b.com[1], D == 3 ? ", " : "", D == 3 ? std::to_string(b.com[2]).c_str() : "",
+                  b.particle_com[0], b.particle_com[1], I, Ip);
+    }
+  }
   std::printf("wrote %s/case.h5 and %s/case.xmf\n", out.c_str(), out.c_str());
   return 0;
 }

@@ -33,6 +33,12 @@ struct GeometryCmd {
   double radius = 0;          // circle / sphere
   std::vector<Eigen::Vector2d> polygon;
   Eigen::Vector3d vel{0, 0, 0};  // initial velocity of the particles it makes
+  // A fill of a rigid-body material (a rock) makes one body: its index (in fill order), name,
+  // total mass (0: from the material's density) and initial angular velocity (2D: z only).
+  int body = -1;
+  std::string body_name;
+  double body_mass = 0;
+  Eigen::Vector3d omega{0, 0, 0};
   std::string where;          // file:line: <element>, for errors found later
 };
 
@@ -57,6 +63,7 @@ struct CaseDef {
   Constants constants;
   std::vector<MaterialDef> materials;
   std::vector<GeometryCmd> geometry;
+  int num_bodies = 0;  // fills of rigid-body materials (GeometryCmd::body = 0 .. num_bodies-1)
   std::string geometry_where;  // the <geometry> element, for errors about the whole fill
   bool domain_given = false;
   Eigen::Vector3d domain_lo{0, 0, 0}, domain_hi{0, 0, 0};

@@ -63,6 +63,7 @@ void read_materials(const XmlElem& e, CaseDef& cd) {
     md.tag = type->tag;
     md.module = type->module;
     md.kind = type->kind;
+    md.rigid_body = type->rigid_body;
     md.density = type->parse(m, cd.constants);
     md.elem = m.raw();
     md.file = cd.file;
@@ -102,7 +103,7 @@ unsigned open_faces(const XmlElem& e, int D) {
   return bits;
 }
 
-GeometryCmd read_shape(const XmlElem& e, const CaseDef& cd) {
+GeometryCmd read_shape(const XmlElem& e, CaseDef& cd) {
   const int D = cd.constants.dim;
   GeometryCmd g;
   g.where = e.where();
@@ -157,8 +158,25 @@ GeometryCmd read_shape(const XmlElem& e, const CaseDef& cd) {
       if (tag == "box") g.open_faces = open_faces(e, D);
     }
     g.vel = to3(e.vec("vel", D, std::vector<double>(D, 0.0)));
-    if (cd.materials[g.material].kind == MaterialKind::Solid && g.vel.norm() > 0)
+    const MaterialDef& md = cd.materials[g.material];
+    if (md.rigid_body) {
+      // Each fill of a rock material is one rigid body, with its own name, mass and motion.
+      if (g.fill == FillMode::Shell) e.fail("a rigid body is a filled shape: fill=\"shell\" is not allowed");
+      g.body = cd.num_bodies++;
+      g.body_name = e.str("name", md.name + "_" + std::to_string(g.body));
+      if (g.body_name.empty() || g.body_name.find_first_of(", \t\"") != std::string::npos)
+        e.fail("attribute 'name': use a non-empty body name without spaces, commas or quotes");
+      for (const auto& other : cd.geometry)
+        if (other.body >= 0 && other.body_name == g.body_name)
+          e.fail("body name '" + g.body_name + "' is used twice (" + other.where + ")");
+      g.body_mass = e.has("mass") ? e.num_in("mass", std::nullopt, 0, kInf, true) : 0.0;
+      if (D == 2)
+        g.omega[2] = e.num("omega", 0.0);
+      else
+        g.omega = to3(e.vec("omega", 3, {0.0, 0.0, 0.0}));
+    } else if (md.kind == MaterialKind::Solid && g.vel.norm() > 0) {
       e.fail("a fixed solid material cannot have an initial velocity");
+    }
   }
   e.only_children({});
   e.finish();
@@ -238,6 +256,7 @@ void read_probes(const XmlElem& e, CaseDef& cd) {
 
 void read_output(const XmlElem& e, Execution& ex) {
   ex.vtk = e.flag("vtk", false);
+  ex.bodies_every = e.num_in("bodies_every", 0.0, 0, kInf);
   ex.progress_every = e.num_in("progress", 2.0, 0, kInf, true);
   e.only_children({});
   e.finish();

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "rigid/mass_properties.hpp"
 
 namespace talus {
 
@@ -16,6 +17,7 @@ struct LatticePoint {
   std::uint16_t mat;
   Eigen::Vector3d vel;
   Eigen::Vector3d normal;  // solids: unit wall normal towards the continuum side
+  std::int32_t body;       // rigid body index, -1 for none
 };
 
 constexpr std::int64_t kAxisBits = 21;
@@ -172,6 +174,91 @@ void check_generated(const CaseDef& cd, GeneratedParticles& out) {
                              std::to_string(static_cast<int>(std::ceil(support / cd.constants.dp - 1e-9))) + ")");
 }
 
+// The exact mass properties of a body's shape, world axes (2D: inertia(2, 2) about z).
+void shape_mass_properties(const GeometryCmd& g, const rigid::MassSpec& ms, int D, RigidBodyDef& b) {
+  if (D == 2) {
+    rigid::MassProperties<2> mp;
+    if (g.shape == ShapeKind::Box)
+      mp = rigid::box_mass_properties<2>(g.lo.head<2>(), g.hi.head<2>(), ms);
+    else if (g.shape == ShapeKind::Circle)
+      mp = rigid::ball_mass_properties<2>(g.center.head<2>(), g.radius, ms);
+    else
+      mp = rigid::polygon_mass_properties(g.polygon, ms);
+    b.volume = mp.volume;
+    b.mass = mp.mass;
+    b.com.head<2>() = mp.com;
+    b.inertia(2, 2) = mp.inertia;
+  } else {
+    rigid::MassProperties<3> mp = g.shape == ShapeKind::Box
+                                      ? rigid::box_mass_properties<3>(g.lo, g.hi, ms)
+                                      : rigid::ball_mass_properties<3>(g.center, g.radius, ms);
+    b.volume = mp.volume;
+    b.mass = mp.mass;
+    b.com = mp.com;
+    b.inertia = mp.inertia;
+  }
+}
+
+// One RigidBodyDef per fill of a rigid-body material: mass properties from the shape (exact),
+// the body's particles share its mass, and the particle sums (dp cells) are kept beside the
+// exact values; gencase warns when they disagree (a coarse lattice, or a body that later fills
+// or carves cut into).
+void make_bodies(const CaseDef& cd, GeneratedParticles& out) {
+  const int D = cd.constants.dim;
+  const double dp = cd.constants.dp;
+  out.bodies.resize(cd.num_bodies);
+  std::vector<std::vector<std::size_t>> members(cd.num_bodies);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (out.body[i] >= 0) members[out.body[i]].push_back(i);
+  for (const GeometryCmd& g : cd.geometry) {
+    if (g.body < 0) continue;
+    RigidBodyDef& b = out.bodies[g.body];
+    b.name = g.body_name;
+    b.material = g.material;
+    const auto& idx = members[g.body];
+    if (idx.empty())
+      throw InputError(g.where + ": rigid body '" + g.body_name +
+                       "' has no particles left: later geometry commands replaced or carved them all");
+    const rigid::MassSpec ms = g.body_mass > 0 ? rigid::MassSpec::total_mass(g.body_mass)
+                                               : rigid::MassSpec::density(cd.materials[g.material].density);
+    shape_mass_properties(g, ms, D, b);
+    b.vel = g.vel;
+    b.omega = g.omega;
+    b.particles = idx.size();
+    const double mp = b.mass / static_cast<double>(idx.size());
+    for (std::size_t i : idx) out.mass[i] = mp;
+    // Particle sums with each particle's dp cell (exact for lattice-aligned shapes).
+    if (D == 2) {
+      std::vector<Vec<2>> x;
+      for (std::size_t i : idx) x.push_back(out.pos[i].head<2>());
+      const std::vector<double> m(idx.size(), mp);
+      const auto ps = rigid::particle_mass_properties<2>(x.data(), m.data(), x.size(), dp);
+      b.particle_mass = ps.mass;
+      b.particle_com.head<2>() = ps.com;
+      b.particle_inertia(2, 2) = ps.inertia;
+    } else {
+      std::vector<Vec<3>> x;
+      for (std::size_t i : idx) x.push_back(out.pos[i]);
+      const std::vector<double> m(idx.size(), mp);
+      const auto ps = rigid::particle_mass_properties<3>(x.data(), m.data(), x.size(), dp);
+      b.particle_mass = ps.mass;
+      b.particle_com = ps.com;
+      b.particle_inertia = ps.inertia;
+    }
+    const double vol_p = static_cast<double>(idx.size()) * std::pow(dp, D);
+    const double dvol = std::abs(vol_p - b.volume) / b.volume;
+    const double dcom = (b.particle_com - b.com).norm() / dp;
+    const double dI = (b.particle_inertia - b.inertia).norm() / b.inertia.norm();
+    if (dvol > 0.1 || dcom > 0.25 || dI > 0.1)
+      out.warnings.push_back(g.where + ": rigid body '" + b.name + "': its " +
+                             std::to_string(idx.size()) + " particles cover " + fmt(vol_p) +
+                             (D == 2 ? " m^2" : " m^3") + " of the shape's " + fmt(b.volume) +
+                             ", centre off by " + fmt(dcom) + " dp, inertia by " + fmt(100 * dI) +
+                             " %; the body moves with the shape's exact values (refine dp, or "
+                             "check for later fills that cut into it)");
+  }
+}
+
 }  // namespace
 
 double polygon_signed_distance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
@@ -248,7 +335,8 @@ GeneratedParticles generate_particles(const CaseDef& cd) {
             }
             const bool solid = cd.materials[g.material].kind == MaterialKind::Solid;
             lattice[key] = LatticePoint{static_cast<std::uint16_t>(g.material), g.vel,
-                                        solid ? wall_normal(g, p, D, dp) : Eigen::Vector3d::Zero()};
+                                        solid ? wall_normal(g, p, D, dp) : Eigen::Vector3d::Zero(),
+                                        g.body};
           }
           ++touched;
         }
@@ -289,7 +377,9 @@ GeneratedParticles generate_particles(const CaseDef& cd) {
     out.rho.push_back(m.density);
     out.mass.push_back(m.density * vol);
     out.id.push_back(static_cast<std::uint32_t>(q));
+    out.body.push_back(lp.body);
   }
+  if (cd.num_bodies > 0) make_bodies(cd, out);
 
   check_generated(cd, out);
   if (cd.domain_given) {

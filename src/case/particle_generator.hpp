@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case/case_def.hpp"
+#include "core/rigid_body_def.hpp"
 
 namespace talus {
 
@@ -18,14 +19,17 @@ struct GeneratedParticles {
   std::vector<std::uint16_t> mat;
   std::vector<double> mass, rho;
   std::vector<std::uint32_t> id;
+  std::vector<std::int32_t> body;  // rigid body index of each particle, -1 for none
+  std::vector<RigidBodyDef> bodies;
   Eigen::Vector3d domain_lo{0, 0, 0}, domain_hi{0, 0, 0};
   std::vector<std::string> warnings;  // valid but suspicious (gencase prints them)
   std::size_t size() const { return pos.size(); }
 };
 
 // Throws InputError naming the geometry command for an empty fill or a fill outside the domain,
-// the <geometry> element when no continuum particle results, and a material probe that would
-// follow no particle.
+// the <geometry> element when no continuum particle results, a rigid body whose particles later
+// commands all replaced, and a material probe that would follow no particle. Each rigid body
+// gets the exact mass properties of its shape; its particles share its mass equally.
 GeneratedParticles generate_particles(const CaseDef& cd);
 
 // Signed distance helpers (negative inside), exposed for the tests.

@@ -14,8 +14,8 @@ class XMLElement;
 
 namespace talus {
 
-// Continuum particles belong to a physics module (fluid, soil); solid particles (walls, later
-// rock surfaces) carry extrapolated values for their continuum neighbours.
+// Continuum particles belong to a physics module (fluid, soil); solid particles (walls and
+// rigid bodies such as rocks) carry extrapolated values for their continuum neighbours.
 enum class MaterialKind { Continuum, Solid };
 
 struct MaterialDef {
@@ -24,6 +24,7 @@ struct MaterialDef {
   std::string module;  // module that owns it ("fluid/wcsph"); empty for core solids
   MaterialKind kind = MaterialKind::Continuum;
   double density = 0;  // reference density for the particle mass (0 for walls)
+  bool rigid_body = false;  // each geometry fill of this (solid) material is one rigid body
   const tinyxml2::XMLElement* elem = nullptr;  // the module reads its parameters from it
   std::string file;    // case file, for the module's error messages
   XmlElem xml() const { return XmlElem(elem, &file); }
@@ -49,6 +50,7 @@ struct Execution {
   double probe_every = 0;       // 0: every step
   double progress_every = 2.0;  // wall seconds between progress lines on stderr
   bool vtk = false;             // also write a VTU per snapshot while running
+  double bodies_every = 0;      // bodies.csv interval; 0: the probes' `every`, else tout / 10
 };
 
 }  // namespace talus

@@ -53,6 +53,19 @@ class Module {
   // the module's own state from the snapshot's fields (name -> components per particle, flat).
   using Fields = std::map<std::string, std::pair<int, std::vector<double>>>;
   virtual void restore(const Fields&) {}
+  // State that is not a particle group (a rigid body's centre, orientation, velocities): the
+  // driver writes it to every snapshot under /<state_name()>/ (each field a rows x ncomp
+  // dataset) and gives it back on resume, after the groups (restore_state may then move solid
+  // particles to where the state puts them). An empty name: the module has none.
+  virtual std::string state_name() const { return ""; }
+  virtual Fields state() const { return {}; }
+  virtual void restore_state(Simulation<D>&, const Fields&) {}
+  // A time series the driver writes to <series_name()>.csv (bodies.csv): its header line, and
+  // the rows for the current time (one line or several, each ending in a newline). Sampled
+  // every <output bodies_every>, flushed at each snapshot, cut back to the snapshot on resume.
+  virtual std::string series_name() const { return ""; }
+  virtual std::string series_header() const { return ""; }
+  virtual std::string series_rows(const Simulation<D>&) const { return ""; }
   // Makes the next neighbours() rebuild its grid from scratch. The driver calls it at every
   // snapshot, so that a resumed run and an uninterrupted one sort at the same steps.
   virtual void reset_neighbours() {}

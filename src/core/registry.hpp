@@ -23,6 +23,9 @@ struct MaterialType {
   std::function<double(const XmlElem&, const Constants&)> parse;
   // At most one material of this type per case (the module runs a single parameter set).
   bool one_per_case = false;
+  // Solids only: each geometry fill of the material is a rigid body that `module` moves (rocks);
+  // the generator gives its particles a body index and the body its mass properties.
+  bool rigid_body = false;
 };
 
 struct ModuleType {

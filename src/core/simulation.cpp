@@ -27,15 +27,35 @@ Simulation<D>::Simulation(const Constants& c, std::vector<MaterialDef> mats, con
       solid_vel_ext(solids.template add<Vec<D>>("vel_ext", false)),
       solid_wsum(solids.template add<double>("wsum", false)),
       solid_normal(solids.template add<Vec<D>>("normal", true)),
-      solid_force(solids.template add<Vec<D>>("force", false)) {
+      solid_force(solids.template add<Vec<D>>("force", false)),
+      solid_body(solids.template add<std::int32_t>("body", true)),
+      solid_acc(solids.template add<Vec<D>>("acc", true)) {
   noslip_of_mat.assign(materials.size(), 1);
 }
 
 template <int D>
 void Simulation<D>::setup(bool fresh) {
-  solid_grid.setup(lo, hi, 2.0 * h, kCellSplit);
-  solid_grid.sort(solids);
+  // Fixed walls need no skin; moving bodies get the continuum groups' 0.2 h (GroupGrid).
+  solid_skin_ = solids_move() ? 0.2 * h : 0.0;
+  solid_grid.setup(lo, hi, 2.0 * h + solid_skin_, kCellSplit);
+  sort_solids();
   for (auto& m : modules) m->setup(*this, fresh);
+}
+
+// Canonical order: by id first, so that the stable sort by cell gives (cell, id) whatever the
+// order before; a resumed run then holds its solids in the same order as the uninterrupted one.
+template <int D>
+void Simulation<D>::sort_solids() {
+  if (solids_move()) {
+    const auto& id = solids.id();
+    std::vector<std::uint32_t> order(solids.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
+    solids.permute(order);
+  }
+  solid_grid.sort(solids);
+  solid_drift_ = 0;
+  solid_sorted_ = true;
 }
 
 template <int D>
@@ -80,6 +100,7 @@ double Simulation<D>::choose_dt() const {
 template <int D>
 void Simulation<D>::evaluate() {
   double t0 = omp_get_wtime();
+  if (solids_move() && (!solid_sorted_ || solid_drift_ >= solid_skin_)) sort_solids();
   for (auto& m : modules) m->neighbours(*this);
   double t1 = omp_get_wtime();
   phases.neighbours += t1 - t0;

@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "core/module.hpp"
 #include "core/particle_set.hpp"
+#include "core/rigid_body_def.hpp"
 #include "core/vec.hpp"
 
 namespace talus {
@@ -61,6 +62,14 @@ class Simulation {
   std::vector<Vec<D>>& solid_force;
   bool solid_force_needed = false;
   std::vector<std::uint8_t> noslip_of_mat;  // per material index, for walls
+  // Rigid bodies (rocks): each solid particle's body index (-1: a fixed wall), the bodies as the
+  // case defines them, and the acceleration of each solid particle (0 for walls), which the
+  // extrapolation of moving solids needs (Adami et al. 2012: g - a_w). A module that moves the
+  // bodies (rigid/bodies) sets the solids' pos, vel, normal and acc and reports how far they
+  // moved (solids_moved), so that the solid grid is re-sorted in time.
+  std::vector<std::int32_t>& solid_body;
+  std::vector<Vec<D>>& solid_acc;
+  std::vector<RigidBodyDef> bodies;
 
   std::vector<std::unique_ptr<Module<D>>> modules;
 
@@ -77,6 +86,14 @@ class Simulation {
 
   // Sorts the solids and sets up each module (`fresh`: from the case, not a snapshot).
   void setup(bool fresh);
+  // Moving solids: `d` bounds how far any solid particle moved since the last call. The grid
+  // of the solids has a skin of 0.2 h when bodies exist and is re-sorted, in a canonical order
+  // (by cell, then id), before the force evaluation in which some solid may have moved the skin.
+  void solids_moved(double d) { solid_drift_ += d; }
+  // The next force evaluation re-sorts the solids (the driver calls it at every snapshot, as
+  // Module::reset_neighbours, so that a resumed run sorts at the same steps).
+  void reset_solid_grid() { solid_sorted_ = false; }
+  bool solids_move() const { return !bodies.empty(); }
   // One time step (predictor and corrector). Throws RunError if a guard trips.
   void advance();
   std::size_t num_particles() const;
@@ -84,9 +101,12 @@ class Simulation {
 
  private:
   void evaluate();
+  void sort_solids();
   double choose_dt() const;
   void remove_outside();
   void check_finite() const;
+  double solid_skin_ = 0, solid_drift_ = 0;
+  bool solid_sorted_ = false;
 };
 
 }  // namespace talus

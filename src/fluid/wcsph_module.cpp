@@ -127,6 +127,7 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const double* pf = press_.data();
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
+  const Vec<D>* acc_s = sim.solid_acc.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -146,7 +147,8 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
     });
     wsum[w] = sw;
     if (sw > 0) {
-      const double pw = (sp + gravity.dot(srr)) / sw;
+      // Adami et al. 2012 Eq. 27: (g - a_w) with a_w the solid's acceleration (0 for walls).
+      const double pw = (sp + (gravity - acc_s[w]).dot(srr)) / sw;
       // Keep the EOS inverse defined: a wall pulled below -B/2 would otherwise reach rho <= 0.
       const double pw_safe = std::max(pw, -0.5 * eos_.B());
       stress[w] = Sym3::isotropic(-pw_safe);

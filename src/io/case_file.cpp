@@ -51,6 +51,94 @@ std::vector<Eigen::Vector3d> unflat3(const std::vector<double>& f) {
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
   return out;
 }
+std::vector<double> flat9(const std::vector<RigidBodyDef>& b, Eigen::Matrix3d RigidBodyDef::*m) {
+  std::vector<double> out;
+  for (const auto& x : b)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out.push_back((x.*m)(r, c));
+  return out;
+}
+std::vector<double> flat3b(const std::vector<RigidBodyDef>& b, Eigen::Vector3d RigidBodyDef::*m) {
+  std::vector<double> out;
+  for (const auto& x : b)
+    for (int a = 0; a < 3; ++a) out.push_back((x.*m)[a]);
+  return out;
+}
+
+// /bodies: one row per rigid body (RigidBodyDef), names as a comma-separated attribute.
+void write_bodies(H5File& f, const std::vector<RigidBodyDef>& b) {
+  const std::size_t n = b.size();
+  f.group("bodies");
+  std::string names;
+  std::vector<std::uint32_t> mat, count;
+  std::vector<double> vol, mass, pmass;
+  for (const auto& x : b) {
+    names += (names.empty() ? "" : ",") + x.name;
+    mat.push_back(static_cast<std::uint32_t>(x.material));
+    count.push_back(static_cast<std::uint32_t>(x.particles));
+    vol.push_back(x.volume);
+    mass.push_back(x.mass);
+    pmass.push_back(x.particle_mass);
+  }
+  f.attr("bodies", "names", names);
+  f.attr("bodies", "count", static_cast<long>(n));
+  f.write("bodies/material", mat.data(), n);
+  f.write("bodies/particles", count.data(), n);
+  f.write("bodies/volume", vol.data(), n);
+  f.write("bodies/mass", mass.data(), n);
+  f.write("bodies/com", flat3b(b, &RigidBodyDef::com).data(), n, 3);
+  f.write("bodies/inertia", flat9(b, &RigidBodyDef::inertia).data(), n, 9);
+  f.write("bodies/vel", flat3b(b, &RigidBodyDef::vel).data(), n, 3);
+  f.write("bodies/omega", flat3b(b, &RigidBodyDef::omega).data(), n, 3);
+  f.write("bodies/particle_mass", pmass.data(), n);
+  f.write("bodies/particle_com", flat3b(b, &RigidBodyDef::particle_com).data(), n, 3);
+  f.write("bodies/particle_inertia", flat9(b, &RigidBodyDef::particle_inertia).data(), n, 9);
+}
+
+std::vector<RigidBodyDef> read_bodies(const H5File& f, std::size_t num_materials) {
+  const std::string where = f.path() + ": /bodies";
+  const std::size_t n = static_cast<std::size_t>(f.attr_long("bodies", "count"));
+  std::vector<RigidBodyDef> b(n);
+  std::stringstream ss(f.attr_string("bodies", "names"));
+  std::size_t k = 0;
+  for (std::string name; std::getline(ss, name, ',');) {
+    if (k < n) b[k].name = name;
+    ++k;
+  }
+  std::size_t cols = 0;
+  auto doubles = [&](const char* ds, std::size_t want_cols) {
+    auto v = f.read_doubles(std::string("bodies/") + ds, cols);
+    if (v.size() != n * want_cols) throw InputError(where + "/" + ds + " has the wrong shape (corrupt file?)");
+    return v;
+  };
+  const auto mat = f.read_u32("bodies/material"), count = f.read_u32("bodies/particles");
+  const auto vol = doubles("volume", 1), mass = doubles("mass", 1), pmass = doubles("particle_mass", 1);
+  const auto com = doubles("com", 3), inertia = doubles("inertia", 9), vel = doubles("vel", 3);
+  const auto omega = doubles("omega", 3), pcom = doubles("particle_com", 3);
+  const auto pin = doubles("particle_inertia", 9);
+  if (k != n || mat.size() != n || count.size() != n)
+    throw InputError(where + ": inconsistent body table (corrupt file?)");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mat[i] >= num_materials) throw InputError(where + ": body material out of range (corrupt file?)");
+    b[i].material = static_cast<int>(mat[i]);
+    b[i].particles = count[i];
+    b[i].volume = vol[i];
+    b[i].mass = mass[i];
+    b[i].particle_mass = pmass[i];
+    for (int a = 0; a < 3; ++a) {
+      b[i].com[a] = com[3 * i + a];
+      b[i].vel[a] = vel[3 * i + a];
+      b[i].omega[a] = omega[3 * i + a];
+      b[i].particle_com[a] = pcom[3 * i + a];
+      for (int c = 0; c < 3; ++c) {
+        b[i].inertia(a, c) = inertia[9 * i + 3 * a + c];
+        b[i].particle_inertia(a, c) = pin[9 * i + 3 * a + c];
+      }
+    }
+  }
+  return b;
+}
+
 }  // namespace
 
 void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedParticles& gp) {
@@ -84,9 +172,11 @@ void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedPar
     std::vector<std::uint32_t> cell(n);  // XDMF vertex connectivity, see xdmf_point_grid
     std::iota(cell.begin(), cell.end(), 0u);
     f.write("particles/cell", cell.data(), n);
+    f.write("particles/body", gp.body.data(), n);
     std::string names;
     for (const auto& m : cd.materials) names += (names.empty() ? "" : ",") + m.name;
     f.attr("particles", "materials", names);
+    if (!gp.bodies.empty()) write_bodies(f, gp.bodies);
   });
 
   std::ostringstream x;
@@ -94,7 +184,7 @@ void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedPar
     << xdmf_point_grid("case", "case.h5", "particles", n,
                        {{"vel", 3, "Float", 8}, {"normal", 3, "Float", 8}, {"rho", 1, "Float", 8},
                         {"mass", 1, "Float", 8}, {"id", 1, "UInt", 4}, {"mat", 1, "UInt", 4},
-                        {"solid", 1, "UInt", 1}},
+                        {"solid", 1, "UInt", 1}, {"body", 1, "Int", 4}},
                        2)
     << " </Domain>\n</Xdmf>\n";
   write_text_atomic(outdir + "/case.xmf", x.str());
@@ -123,6 +213,14 @@ LoadedCase read_case(const std::string& outdir) {
   if (g.vel.size() != n || g.normal.size() != n || g.rho.size() != n || g.mass.size() != n || g.id.size() != n ||
       mat32.size() != n || n != static_cast<std::size_t>(f.attr_long("", "num_particles")))
     throw InputError(path + ": particle arrays have inconsistent lengths (corrupt file?)");
+  g.body = f.exists("particles/body") ? f.read_i32("particles/body") : std::vector<std::int32_t>(n, -1);
+  if (g.body.size() != n) throw InputError(path + ": particle arrays have inconsistent lengths (corrupt file?)");
+  if (f.exists("bodies")) g.bodies = read_bodies(f, lc.def.materials.size());
+  if (g.bodies.size() != static_cast<std::size_t>(lc.def.num_bodies))
+    throw InputError(path + ": the body table does not match the case's rigid bodies (corrupt file?)");
+  for (std::size_t i = 0; i < n; ++i)
+    if (g.body[i] < -1 || g.body[i] >= static_cast<std::int32_t>(g.bodies.size()))
+      throw InputError(path + ": particle body index out of range (corrupt file?)");
   g.mat.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (mat32[i] >= lc.def.materials.size())

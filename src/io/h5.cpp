@@ -101,6 +101,9 @@ void H5File::write(const std::string& name, const double* d, std::size_t rows, s
 void H5File::write(const std::string& name, const std::uint32_t* d, std::size_t rows) {
   write_raw(name, H5T_NATIVE_UINT32, H5T_STD_U32LE, d, rows, 1);
 }
+void H5File::write(const std::string& name, const std::int32_t* d, std::size_t rows) {
+  write_raw(name, H5T_NATIVE_INT32, H5T_STD_I32LE, d, rows, 1);
+}
 void H5File::write(const std::string& name, const std::uint16_t* d, std::size_t rows) {
   write_raw(name, H5T_NATIVE_UINT16, H5T_STD_U16LE, d, rows, 1);
 }
@@ -213,6 +216,9 @@ std::vector<double> H5File::read_doubles(const std::string& name, std::size_t& c
 }
 std::vector<std::uint32_t> H5File::read_u32(const std::string& name) const {
   return read_1d<std::uint32_t>(name, H5T_NATIVE_UINT32);
+}
+std::vector<std::int32_t> H5File::read_i32(const std::string& name) const {
+  return read_1d<std::int32_t>(name, H5T_NATIVE_INT32);
 }
 std::vector<std::uint16_t> H5File::read_u16(const std::string& name) const {
   return read_1d<std::uint16_t>(name, H5T_NATIVE_UINT16);

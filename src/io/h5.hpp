@@ -26,6 +26,7 @@ class H5File {
   // rows x cols dataset (cols = 1 writes a 1D dataset).
   void write(const std::string& name, const double* data, std::size_t rows, std::size_t cols = 1);
   void write(const std::string& name, const std::uint32_t* data, std::size_t rows);
+  void write(const std::string& name, const std::int32_t* data, std::size_t rows);
   void write(const std::string& name, const std::uint16_t* data, std::size_t rows);
   void write(const std::string& name, const std::uint8_t* data, std::size_t rows);
   void write_string(const std::string& name, const std::string& text);
@@ -38,6 +39,7 @@ class H5File {
   std::vector<std::size_t> shape(const std::string& name) const;
   std::vector<double> read_doubles(const std::string& name, std::size_t& cols) const;
   std::vector<std::uint32_t> read_u32(const std::string& name) const;
+  std::vector<std::int32_t> read_i32(const std::string& name) const;
   std::vector<std::uint16_t> read_u16(const std::string& name) const;
   std::string read_string(const std::string& name) const;
   double attr_double(const std::string& obj, const std::string& key) const;

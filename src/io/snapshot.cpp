@@ -52,6 +52,9 @@ SnapshotGroup write_group(H5File& f, ParticleSet<D>& g, const std::vector<std::s
       const auto flat = pad3<D>(*v);
       f.write(p + name, flat.data(), n, 3);
       sg.fields.push_back({name, 3, "Float", 8});
+    } else if (auto* b = g.template find<std::int32_t>(name)) {
+      f.write(p + name, b->data(), n);
+      sg.fields.push_back({name, 1, "Int", 4});
     } else if (auto* t = g.template find<Sym3>(name)) {
       std::vector<double> flat(6 * n);
       for (std::size_t i = 0; i < n; ++i)
@@ -76,6 +79,31 @@ std::vector<std::string> split_names(const std::string& list) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+// The fixed (moving = false) or the moving solids, with their body index, normal and load.
+template <int D>
+void copy_solids(const Simulation<D>& sim, bool moving, ParticleSet<D>& out) {
+  auto& body = out.template add<std::int32_t>("body", true);
+  auto& force = out.template add<Vec<D>>("force", true);
+  auto& normal = out.template add<Vec<D>>("normal", true);
+  const auto& s = sim.solids;
+  std::vector<std::uint32_t> pick;
+  for (std::uint32_t j = 0; j < s.size(); ++j)
+    if ((sim.solid_body[j] >= 0) == moving) pick.push_back(j);
+  out.resize(pick.size());
+  for (std::size_t k = 0; k < pick.size(); ++k) {
+    const std::uint32_t j = pick[k];
+    out.pos()[k] = s.pos()[j];
+    out.vel()[k] = s.vel()[j];
+    out.rho()[k] = s.rho()[j];
+    out.mass()[k] = s.mass()[j];
+    out.id()[k] = s.id()[j];
+    out.mat()[k] = s.mat()[j];
+    body[k] = sim.solid_body[j];
+    force[k] = sim.solid_force_needed ? sim.solid_force[j] : Vec<D>::Zero();
+    normal[k] = sim.solid_normal[j];
+  }
 }
 
 std::string snapshot_name(int index) {
@@ -111,7 +139,32 @@ SnapshotEntry write_snapshot(Simulation<D>& sim, const std::string& outdir, int 
       e.groups.push_back(write_group<D>(f, *g, m->output_columns()));
       names += (names.empty() ? "" : ",") + g->name();
     }
+    // Solids that move (rigid bodies) change between snapshots: they go into each one as the
+    // group "rock", with their body index and the load from the continuum (parts/solid.h5
+    // keeps only the fixed ones). Not needed to resume: the bodies' state places them.
+    if (sim.solids_move()) {
+      ParticleSet<D> rock("rock");
+      copy_solids(sim, true, rock);
+      e.groups.push_back(write_group<D>(f, rock, {"body", "force", "normal"}));
+      names += (names.empty() ? "" : ",") + rock.name();
+    }
     f.attr("", "groups", names);
+    // Module state beyond particles (rigid bodies), for resume and for the tools.
+    std::string states;
+    for (auto& m : sim.modules) {
+      const std::string sn = m->state_name();
+      if (sn.empty()) continue;
+      f.group(sn);
+      std::string fields;
+      for (const auto& [name, data] : m->state()) {
+        const auto& [nc, v] = data;
+        f.write(sn + "/" + name, v.data(), nc > 0 ? v.size() / nc : 0, nc);
+        fields += (fields.empty() ? "" : ",") + name;
+      }
+      f.attr(sn, "fields", fields);
+      states += (states.empty() ? "" : ",") + sn;
+    }
+    f.attr("", "states", states);
   });
   return e;
 }
@@ -124,9 +177,9 @@ SnapshotGroup write_solids(const Simulation<D>& sim, const std::string& outdir) 
   write_h5_atomic(path, [&](H5File& f) {
     f.attr("", "format", std::string("talus-solids"));
     f.attr("", "dim", static_cast<long>(D));
-    // Copy: write_group takes a mutable set for its typed lookups.
-    auto& s = const_cast<ParticleSet<D>&>(sim.solids);
-    sg = write_group<D>(f, s, {"normal"});
+    ParticleSet<D> fixed("solid");
+    copy_solids(sim, false, fixed);
+    sg = write_group<D>(f, fixed, {"normal"});
   });
   // Solids carry no meaningful density or mass of their own: show only what identifies them.
   sg.fields = {{"id", 1, "UInt", 4}, {"mat", 1, "UInt", 4}, {"normal", 3, "Float", 8}};
@@ -183,6 +236,17 @@ SnapshotData read_snapshot(const std::string& path) {
     }
     s.groups[gname] = std::move(g);
   }
+  if (f.has_attr("", "states"))
+    for (const std::string& sn : split_names(f.attr_string("", "states"))) {
+      auto& st = s.states[sn];
+      for (const std::string& fld : split_names(f.attr_string(sn, "fields"))) {
+        FieldData fd;
+        std::size_t cols = 1;
+        fd.v = f.read_doubles(sn + "/" + fld, cols);
+        fd.ncomp = static_cast<int>(cols);
+        st[fld] = std::move(fd);
+      }
+    }
   return s;
 }
 
@@ -203,6 +267,8 @@ SnapshotEntry describe_snapshot(const std::string& outdir, const std::string& fi
       const int nc = sh.size() > 1 ? static_cast<int>(sh[1]) : 1;
       if (ds == "id" || ds == "mat")
         g.fields.push_back({ds, 1, "UInt", 4});
+      else if (ds == "body")
+        g.fields.push_back({ds, 1, "Int", 4});
       else
         g.fields.push_back({ds, nc, "Float", 8});
     }
@@ -247,6 +313,17 @@ void restore_snapshot(Simulation<D>& sim, const SnapshotData& snap, const std::s
   sim.time = snap.time;
   sim.step = snap.step;
   sim.removed = snap.removed;
+  for (auto& m : sim.modules) {
+    const std::string sn = m->state_name();
+    if (sn.empty()) continue;
+    auto it = snap.states.find(sn);
+    if (it == snap.states.end())
+      throw InputError(path + ": no state '" + sn + "' for module " + m->name());
+    typename Module<D>::Fields fields;
+    for (const auto& [name, fd] : it->second) fields[name] = {fd.ncomp, fd.v};
+    m->restore_state(sim, fields);
+  }
+  sim.reset_solid_grid();
 }
 
 std::vector<std::string> list_snapshots(const std::string& outdir) {

@@ -1,7 +1,8 @@
 // Snapshots: one HDF5 file per output time, parts/part_NNNN.h5, written to a temporary name and
 // renamed into place, so a crash never leaves a half-written snapshot behind. parts.xmf (XDMF
 // 2, rewritten atomically after each snapshot) strings them into a time series for ParaView;
-// fixed solids are written once to parts/solid.h5. Each snapshot holds the full state needed to
+// fixed solids are written once to parts/solid.h5, moving ones (rigid bodies) into each snapshot
+// as the group "rock", and module state beyond particles (the bodies) under its own group. Each snapshot holds the full state needed to
 // resume the run, plus derived fields (pressure).
 #pragma once
 #include <map>
@@ -50,6 +51,8 @@ struct SnapshotData {
   int dim = 2;
   long removed = 0;
   std::map<std::string, GroupData> groups;
+  // Module state beyond particles (/bodies: one row per rigid body), by state name.
+  std::map<std::string, std::map<std::string, FieldData>> states;
 };
 SnapshotData read_snapshot(const std::string& path);
 // The index entry (for parts.xmf) of a snapshot already on disk.

@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -87,14 +88,28 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
     }
   };
   fill(sim.solids, solids);
-  for (std::size_t k = 0; k < solids.size(); ++k)
+  for (std::size_t k = 0; k < solids.size(); ++k) {
     sim.solid_normal[k] = gp.normal[solids[k]].head<D>();
+    sim.solid_body[k] = gp.body[solids[k]];
+    sim.solid_acc[k] = Vec<D>::Zero();
+  }
+  sim.bodies = gp.bodies;
   const Registry& reg = Registry::instance();
   for (const auto& [name, idx] : by_module) {
     auto mod = reg.make<D>(name);
     if (!mod) throw InputError("module '" + name + "' is not part of this build");
     if (!mod->group()) throw RunError("module '" + name + "' owns no particle group");
     fill(*mod->group(), idx);
+    sim.modules.push_back(std::move(mod));
+  }
+  // Modules of solid materials (rigid/bodies) come after the continuum ones: their rates()
+  // sums the reactions that the continuum modules' rates() have just written.
+  std::set<std::string> solid_modules;
+  for (std::size_t i : solids)
+    if (!mats[gp.mat[i]].module.empty()) solid_modules.insert(mats[gp.mat[i]].module);
+  for (const auto& name : solid_modules) {
+    auto mod = reg.make<D>(name);
+    if (!mod) throw InputError("module '" + name + "' is not part of this build");
     sim.modules.push_back(std::move(mod));
   }
 }
@@ -217,6 +232,31 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
     if (!opt.resume) pcsv << probes.header() << "\n" << probes.sample(sim) << "\n";
   }
 
+  // Module time series (bodies.csv), sampled every bodies_every: the probes' interval when
+  // that is given, else a tenth of tout (a row per body per step would be most of the output).
+  struct Series {
+    Module<D>* mod;
+    std::string path, header;
+    std::ofstream os;
+  };
+  std::vector<Series> series;
+  for (auto& m : sim.modules) {
+    if (m->series_name().empty()) continue;
+    Series sr{m.get(), out + "/" + m->series_name() + ".csv", m->series_header(), {}};
+    if (opt.resume) {
+      keep_probe_rows_until(sr.path, sr.header, sim.time);
+      sr.os.open(sr.path, std::ios::app);
+    } else {
+      sr.os.open(sr.path, std::ios::trunc);
+    }
+    if (!sr.os) throw RunError(sr.path + ": cannot write");
+    if (!opt.resume) sr.os << sr.header << "\n" << m->series_rows(sim);
+    series.push_back(std::move(sr));
+  }
+  const double series_every =
+      ex.bodies_every > 0 ? ex.bodies_every : ex.probe_every > 0 ? ex.probe_every : ex.tout / 10;
+  double next_series = (std::floor(sim.time / series_every + 1e-9) + 1) * series_every;
+
   const SnapshotGroup solids = write_solids(sim, out);
   std::unique_ptr<VtkSeries> vtk;
   if (ex.vtk) vtk = std::make_unique<VtkSeries>(out, "");
@@ -229,12 +269,17 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       pcsv.flush();
       if (!pcsv) throw RunError(out + "/probes.csv: write failed (disk full?)");
     }
+    for (auto& sr : series) {
+      sr.os.flush();
+      if (!sr.os) throw RunError(sr.path + ": write failed (disk full?)");
+    }
     log << "snapshot " << entries.back().index << ": t = " << sim.time << " s, step " << sim.step
         << ", particles " << sim.num_particles() << ", removed " << sim.removed << "\n";
     log.flush();
     // A resumed run starts with fresh neighbour grids: sort here too, so that both sort at the
     // same steps and a resumed run repeats an uninterrupted one bit for bit.
     for (auto& m : sim.modules) m->reset_neighbours();
+    sim.reset_solid_grid();
     sim.phases.output += omp_get_wtime() - t0;
   };
   if (opt.resume) {
@@ -268,6 +313,12 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
         sim.phases.output += omp_get_wtime() - t0;
         if (ex.probe_every > 0) next_probe = next_multiple(sim.time, ex.probe_every);
       }
+      if (!series.empty() && sim.time >= next_series - eps) {
+        const double t0 = omp_get_wtime();
+        for (auto& sr : series) sr.os << sr.mod->series_rows(sim);
+        sim.phases.output += omp_get_wtime() - t0;
+        next_series = next_multiple(sim.time, series_every);
+      }
       if (sim.time >= next_out - eps || sim.time >= t_end - eps) {
         snapshot();
         next_out = next_multiple(sim.time, ex.tout);
@@ -286,6 +337,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
     }
   } catch (const RunError& e) {
     if (pcsv.is_open()) pcsv.flush();
+    for (auto& sr : series) sr.os.flush();
     log << "FAILED: " << e.what() << "\n"
         << "snapshots written before the failure are intact: " << entries.size() << "\n";
     log.flush();

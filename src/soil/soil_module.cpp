@@ -222,7 +222,8 @@ void SoilModule<D>::prepare(Simulation<D>& sim) {
 
 // Adami et al. 2012, Eq. 27, for the stress tensor: sigma_w = sum_s sigma_s W / sum_s W with the
 // hydrostatic term on its isotropic part, -(g - a_w) . sum_s rho_s r_ws W / sum_s W, and the
-// no-slip velocity v~_w = 2 v_w - sum_s v_s W / sum_s W (Eq. 22). Fixed walls have a_w = 0.
+// no-slip velocity v~_w = 2 v_w - sum_s v_s W / sum_s W (Eq. 22). a_w: Simulation::solid_acc
+// (0 for fixed walls, the rigid-body point acceleration for rocks).
 template <int D>
 template <class K>
 void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
@@ -243,6 +244,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const std::uint8_t* noslip = sim.noslip_of_mat.data();
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
+  const Vec<D>* acc_s = sim.solid_acc.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -265,7 +267,8 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
     rho_s[w] = p_.rho;
     if (sw > 0) {
       Sym3 sigw = add_scaled(Sym3{}, 1.0 / sw, ss);
-      const double dp = gravity.dot(srr) / sw;  // pressure increase towards the wall
+      // Pressure increase towards the wall; a_w: the solid's acceleration (0 for walls).
+      const double dp = (gravity - acc_s[w]).dot(srr) / sw;
       for (int c = 0; c < 3; ++c) sigw.c[c] -= dp;
       // A free-slip wall carries no shear traction: mirror the stress in the wall plane,
       // sigma_w -> M sigma_w M with M = I - 2 n n^T, which reverses the normal-tangential
