@@ -2,7 +2,8 @@
 """Checkpoint and resume (reliability issue, item 3): a run killed with SIGKILL at a random
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
-and eps_p), the probe series and parts.xmf. Leftover temporaries are cleaned up.
+and eps_p; rocks: the bodies' state and the rock particles), the probe and body series and
+parts.xmf. Leftover temporaries are cleaned up.
 
   resume_check.py TALUS_EXE [--seed N]
 """
@@ -29,8 +30,17 @@ CASES = {
     # The granular collapse at a coarse dp: soil state (stress, plastic strain) must resume too.
     "soil": ("tcase1_granular_collapse_E084.xml", {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"',
                                                         'radius="0.003"': 'radius="0.01"'}),
+    # Rocks in sand: the bodies' state (/bodies) and the moving solids (group rock) must resume.
+    "rock": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"'}),
 }
-FIELDS = {"fluid": ("pos", "vel", "rho", "p", "id"), "soil": ("pos", "vel", "rho", "stress", "eps_p", "id")}
+# Datasets compared in every snapshot, by case: group/field.
+FIELDS = {
+    "fluid": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "id")],
+    "soil": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "id")],
+    "rock": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
+    + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
+    + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")],
+}
 
 
 def make_case(work, name):
@@ -55,17 +65,16 @@ def compare(name, ref, got):
     if [os.path.basename(f) for f in rf] != [os.path.basename(f) for f in gf]:
         problems.append(f"snapshot files differ: {len(rf)} against {len(gf)}")
         return problems
-    group = "fluid" if name == "fluid" else "soil"
     for a, b in zip(rf, gf):
         with h5py.File(a) as ha, h5py.File(b) as hb:
             if ha.attrs["time"] != hb.attrs["time"] or ha.attrs["step"] != hb.attrs["step"]:
                 problems.append(f"{os.path.basename(a)}: time/step differ")
             for f in FIELDS[name]:
-                x, y = ha[f"{group}/{f}"][()], hb[f"{group}/{f}"][()]
+                x, y = ha[f][()], hb[f][()]
                 if x.shape != y.shape or not np.array_equal(x, y):
                     diff = np.max(np.abs(x - y)) if x.shape == y.shape else "shape"
-                    problems.append(f"{os.path.basename(a)}: {group}/{f} differs (max |diff| {diff})")
-    for f in ("probes.csv", "parts.xmf"):
+                    problems.append(f"{os.path.basename(a)}: {f} differs (max |diff| {diff})")
+    for f in ("probes.csv", "bodies.csv", "parts.xmf"):
         pa, pb = os.path.join(ref, f), os.path.join(got, f)
         if os.path.exists(pa) and open(pa).read() != open(pb).read():
             problems.append(f"{f} differs")
