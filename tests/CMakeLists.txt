@@ -27,6 +27,9 @@ talus_gtest(unit_tests unit
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp)
 endif()
+if("rigid" IN_LIST TALUS_MODULES)
+  target_sources(unit_tests PRIVATE unit/test_rigid_gencase.cpp)
+endif()
 
 talus_gtest(verification_tests verification
   verification/test_hydrostatic.cpp
