@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
-""""Model only what a scene needs" (issue "Fast", item 3): a fluid-only case must run as fast
-with the soil module built in as in a build without it.
+""""Model only what a scene needs" (issue "Fast", item 3): a case must run as fast with modules
+it does not use built in as in a build without them.
 
-Builds build/fluidonly (TALUS_MODULES=fluid) or brings it up to date, then runs the dam break
-(xml_cases/dambreak2d.xml, dp = 0.01 m, first 0.05 s, 2 threads) alternately with the
-default build (fluid + soil) and the fluid-only build, --repeat times each, and prints the
-median wall time of each and their ratio. Alternating runs share the machine's noise.
+Two comparisons, each against a build that lacks the unused modules (built or brought up to
+date here, incrementally, so both run the same code):
+  - the dam break (xml_cases/dambreak2d.xml, dp 0.01 m, first 0.05 s): the default build
+    (fluid, soil, rigid) against build/fluidonly (TALUS_MODULES=fluid);
+  - the granular collapse (xml_cases/tcase1_granular_collapse_E084.xml, dp 0.004 m, first
+    0.3 s): the default build against build/norigid (TALUS_MODULES=fluid;soil), i.e. a soil case
+    with and without the rigid-body module.
+Runs alternate between the two builds, --repeat times each, so that they share the machine's
+noise; prints the median wall time of each and their ratio.
 
-  bench/module_absent.py [--repeat 5] [--tmax 0.05] [--threads 2]
+  bench/module_absent.py [--repeat 5] [--threads 2] [--only dambreak|tcase1]
 """
 import argparse
 import os
@@ -18,14 +23,16 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from case_xml import set_attr  # noqa: E402
 
 
-def build_fluid_only():
-    d = os.path.join(ROOT, "build", "fluidonly")
+def build(name, modules):
+    d = os.path.join(ROOT, "build", name)
     if not os.path.exists(os.path.join(d, "CMakeCache.txt")):
         subprocess.run(["cmake", "-S", ROOT, "-B", d, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                        "-DTALUS_MODULES=fluid", "-DTALUS_BUILD_TESTS=OFF"], check=True, stdout=subprocess.DEVNULL)
-    # Always brought up to date with the sources (incremental), so both builds run the same code.
+                        "-DTALUS_MODULES=" + modules, "-DTALUS_BUILD_TESTS=OFF"], check=True,
+                       stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "--build", d, "--target", "talus"], check=True, stdout=subprocess.DEVNULL)
     return os.path.join(d, "talus")
 
@@ -38,31 +45,43 @@ def wall(talus, case, out, tmax, threads):
     return float(m.group(1))
 
 
+def modules_of(exe):
+    text = subprocess.run([exe, "modules"], capture_output=True, text=True).stdout
+    return " ".join(text.splitlines()[0].replace("modules:", "").split())
+
+
+def compare(label, case, tmax, lean_name, lean_modules, args):
+    full = os.path.join(ROOT, "build", "release", "talus")
+    lean = build(lean_name, lean_modules)
+    out = tempfile.mkdtemp(prefix="talus_modabs_")
+    t = {"default": [], lean_name: []}
+    for k in range(args.repeat):
+        for name, exe in (("default", full), (lean_name, lean)):
+            t[name].append(wall(exe, case, out, tmax, args.threads))
+            print("%s run %d %-10s %.2f s" % (label, k + 1, name, t[name][-1]), flush=True)
+    a, b = statistics.median(t["default"]), statistics.median(t[lean_name])
+    print("| case | build | modules | median wall (s), first %g s, %d threads | runs |" % (tmax, args.threads))
+    print("|---|---|---|---|---|")
+    for name, exe, med in (("default", full, a), (lean_name, lean, b)):
+        print("| %s | %s | %s | %.2f | %s |" % (label, name, modules_of(exe), med,
+                                                ", ".join("%.2f" % x for x in t[name])))
+    print("ratio default / %s: %.3f" % (lean_name, a / b))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--repeat", type=int, default=5)
-    ap.add_argument("--tmax", type=float, default=0.05)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--only", choices=["dambreak", "tcase1"])
     args = ap.parse_args()
-    full = os.path.join(ROOT, "build", "release", "talus")
-    fluid = build_fluid_only()
-    mods = {}
-    for name, exe in (("fluid+soil", full), ("fluid only", fluid)):
-        text = subprocess.run([exe, "modules"], capture_output=True, text=True).stdout
-        mods[name] = text.splitlines()[0].replace("modules:", "").split()
-    case = os.path.join(ROOT, "xml_cases", "dambreak2d.xml")
-    out = tempfile.mkdtemp(prefix="talus_modabs_")
-    t = {"fluid+soil": [], "fluid only": []}
-    for k in range(args.repeat):
-        for name, exe in (("fluid+soil", full), ("fluid only", fluid)):
-            t[name].append(wall(exe, case, out, args.tmax, args.threads))
-            print("run %d %-10s %.2f s" % (k + 1, name, t[name][-1]), flush=True)
-    a, b = statistics.median(t["fluid+soil"]), statistics.median(t["fluid only"])
-    print("| build | modules | median wall (s), dam break first %g s, %d threads | runs |" % (args.tmax, args.threads))
-    print("|---|---|---|---|")
-    print("| default | %s | %.2f | %s |" % (" ".join(mods["fluid+soil"]), a, ", ".join("%.2f" % x for x in t["fluid+soil"])))
-    print("| fluid only | %s | %.2f | %s |" % (" ".join(mods["fluid only"]), b, ", ".join("%.2f" % x for x in t["fluid only"])))
-    print("ratio default / fluid-only: %.3f" % (a / b))
+    if args.only in (None, "dambreak"):
+        compare("dam break", os.path.join(ROOT, "xml_cases", "dambreak2d.xml"), 0.05, "fluidonly", "fluid", args)
+    if args.only in (None, "tcase1"):
+        src = open(os.path.join(ROOT, "xml_cases", "tcase1_granular_collapse_E084.xml")).read()
+        src = set_attr(src, "constants", "dp", "0.004")
+        case = os.path.join(tempfile.mkdtemp(prefix="talus_modabs_"), "tcase1.xml")
+        open(case, "w").write(src)
+        compare("granular collapse", case, 0.3, "norigid", "fluid;soil", args)
 
 
 if __name__ == "__main__":

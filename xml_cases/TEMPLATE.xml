@@ -5,7 +5,8 @@
 
   The scene: a small 2D dam break. A 0.4 m x 0.4 m water column stands in a 1.2 m x 0.6 m
   tank that is open at the top. A hollow cylinder (a ring of wall particles) is held inside
-  the column, and a wedge lies on the floor against the right-hand wall.
+  the column, a wedge lies on the floor against the right-hand wall, and a wooden block
+  (a rigid body, module rigid/bodies) floats in the column and is carried by the surge.
   About 2,600 particles at dp = 0.01 m.
 
     talus gencase xml_cases/TEMPLATE.xml out/template
@@ -53,6 +54,12 @@
     <!-- Fixed walls (core solid particles). slip: noslip | freeslip (default noslip). -->
     <wall name="tank" slip="noslip"/>
     <wall name="obstacle" slip="freeslip"/>
+    <!-- Rigid bodies (module rigid/bodies): every fill of a <rock> material is one body, moved
+         by the continuum's reactions and gravity. rho: kg/m^3, > 0 (required). The contact
+         material, for the DEM contacts (not used by rigid/bodies): E (Pa, > 0, default 50e9),
+         nu (-1..0.5, default 0.25), restitution ((0, 1], default 0.5), friction (>= 0, default
+         0.65). slip: how the continuum sees its surface, noslip | freeslip (default noslip). -->
+    <rock name="wood" rho="600" E="10e9" nu="0.3" restitution="0.5" friction="0.5" slip="noslip"/>
   </materials>
 
   <!-- Geometry commands run in order on the lattice: a fill sets the material (and initial
@@ -85,6 +92,12 @@
     <!-- A wedge on the floor against the right-hand wall. points: x y pairs, at least 3
          vertices, the polygon closes itself. -->
     <polygon material="obstacle" points="0.9 0  1.2 0  1.2 0.2"/>
+
+    <!-- A floating block: a fill of a <rock> material is a rigid body with the exact mass,
+         centre and inertia of its shape. name: the body's name (default material_index);
+         mass: total mass instead of rho x area (kg per m in 2D); vel: initial velocity of the
+         centre; omega: initial angular velocity (rad/s; 2D a number, 3D a vector). -->
+    <box material="wood" name="block" min="0.26 0.3" max="0.34 0.36" vel="0 0" omega="0"/>
   </geometry>
 
   <!-- The domain (m): continuum particles that leave it are removed and counted. Optional; the
@@ -119,8 +132,10 @@
     <front name="height" dir="+y"/>
   </probes>
 
-  <!-- vtk:      true | false (default false). Checked but not used yet: the run writes no
-                 VTU files. Run `talus vtk OUTDIR` afterwards instead.
-       progress: wall-clock seconds between progress lines on stderr, > 0 (default 2). -->
-  <output vtk="false" progress="5"/>
+  <!-- vtk:      true | false (default false): also write a VTU per snapshot while running
+                 (the same files as `talus vtk OUTDIR` afterwards).
+       progress: wall-clock seconds between progress lines on stderr, > 0 (default 2).
+       bodies_every: interval of bodies.csv rows (s, >= 0; 0: the probes' every if given,
+                 else tout/10). -->
+  <output vtk="false" progress="5" bodies_every="0.01"/>
 </talus>

@@ -32,15 +32,17 @@ Array make_array(const std::string& name, const std::string& type, int ncomp, co
   return a;
 }
 
-// Concatenates field `name` over the groups (missing -> zeros), as doubles.
+// Concatenates field `name` over the groups (missing -> zeros; a missing body index -> -1,
+// "no body", so that colouring by body does not paint the soil as body 0), as doubles.
 std::vector<double> gather(const std::vector<const GroupData*>& groups, const std::string& name, int ncomp) {
   std::vector<double> out;
+  const double missing = name == "body" ? -1.0 : 0.0;
   for (const GroupData* g : groups) {
     auto it = g->fields.find(name);
     if (it != g->fields.end() && it->second.ncomp == ncomp)
       out.insert(out.end(), it->second.v.begin(), it->second.v.end());
     else
-      out.insert(out.end(), g->n * ncomp, 0.0);
+      out.insert(out.end(), g->n * ncomp, missing);
   }
   return out;
 }

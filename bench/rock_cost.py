@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""What rigid bodies cost (issue "Fast": "a case pays only for the physics it uses"): the rock
+drop (xml_cases/rock_drop.xml: a sand bed with three rocks, dp 0.02 m) against the same case
+with the three rock fills removed, alternately, --repeat times each, over the first --tmax s.
+Prints the median wall time, ns per particle-step and steps of each, and their ratio. The
+rocks add 275 solid particles to 2,678; what they cost beyond that is the moving-solid grid
+(0.2 h skin, re-sorts), the reaction sums and the body update.
+
+  bench/rock_cost.py [--repeat 3] [--tmax 0.5] [--threads 2]
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(talus, case, out, tmax, threads):
+    subprocess.run([talus, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([talus, "run", out, "--quiet", "--tmax", str(tmax), "--threads", str(threads)],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = open(os.path.join(out, "run.log")).read()
+    wall = float(re.search(r"wall time = ([0-9.eE+-]+) s", log).group(1))
+    ns = float(re.search(r"ns per particle-step = ([0-9.eE+-]+)", log).group(1))
+    steps = int(re.search(r"steps = (\d+)", log).group(1))
+    return wall, ns, steps
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--tmax", type=float, default=0.5)
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args()
+    talus = os.path.join(ROOT, "build", "release", "talus")
+    src = open(os.path.join(ROOT, "xml_cases", "rock_drop.xml")).read()
+    body = src.split("<geometry>", 1)[1]
+    fills = re.findall(r'\n\s*<(?:box|circle|polygon)\s+material="granite"[^>]*/>', body)
+    if len(fills) != 3:
+        raise SystemExit("rock_cost.py: expected three granite fills in xml_cases/rock_drop.xml")
+    bare = src
+    for f in fills:
+        bare = bare.replace(f, "")
+    work = tempfile.mkdtemp(prefix="talus_rockcost_")
+    cases = {"with rocks": os.path.join(work, "rocks.xml"), "no rocks": os.path.join(work, "bare.xml")}
+    open(cases["with rocks"], "w").write(src)
+    open(cases["no rocks"], "w").write(bare)
+    res = {k: [] for k in cases}
+    for k in range(args.repeat):
+        for name, case in cases.items():
+            res[name].append(run(talus, case, os.path.join(work, "out"), args.tmax, args.threads))
+            print("run %d %-10s %.2f s, %.1f ns/particle-step, %d steps" % ((k + 1, name) + res[name][-1]), flush=True)
+    print("| case | median wall (s) | ns per particle-step | steps |")
+    print("|---|---|---|---|")
+    med = {}
+    for name, r in res.items():
+        med[name] = (statistics.median(x[0] for x in r), statistics.median(x[1] for x in r), r[0][2])
+        print("| %s | %.2f | %.1f | %d |" % ((name,) + med[name]))
+    print("ratio of ns per particle-step, with / without rocks: %.3f" % (med["with rocks"][1] / med["no rocks"][1]))
+
+
+if __name__ == "__main__":
+    main()
