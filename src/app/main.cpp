@@ -169,11 +169,17 @@ int cmd_gencase(int argc, char** argv) {
     for (const auto& b : gp.bodies) {
       const double I = D == 2 ? b.inertia(2, 2) : b.inertia.trace();
       const double Ip = D == 2 ? b.particle_inertia(2, 2) : b.particle_inertia.trace();
-      std::printf("  %-16s %-12s %5zu particles  M %.6g kg  c (%.6g, %.6g%s%s) | (%.6g, %.6g)  "
-                  "I %.6g | %.6g\n",
-                  b.name.c_str(), cd.materials[b.material].name.c_str(), b.particles, b.mass,
-                  b.com[0], b.com[1], D == 3 ? ", " : "", D == 3 ? std::to_string(b.com[2]).c_str() : "",
-                  b.particle_com[0], b.particle_com[1], I, Ip);
+      auto point = [D](const Eigen::Vector3d& c) {
+        char buf[96];
+        if (D == 2)
+          std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", c[0], c[1]);
+        else
+          std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", c[0], c[1], c[2]);
+        return std::string(buf);
+      };
+      std::printf("  %-16s %-12s %5zu particles  M %.6g kg  c %s | %s  I %.6g | %.6g\n", b.name.c_str(),
+                  cd.materials[b.material].name.c_str(), b.particles, b.mass, point(b.com).c_str(),
+                  point(b.particle_com).c_str(), I, Ip);
     }
   }
   std::printf("wrote %s/case.h5 and %s/case.xmf\n", out.c_str(), out.c_str());

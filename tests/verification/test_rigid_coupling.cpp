@@ -347,3 +347,65 @@ TEST(RigidCoupling, DroppedRockPenetratesAndStops) {
   EXPECT_LT(speed, 0.01);
   EXPECT_EQ(inside, 0u);
 }
+
+// xml_cases/TEMPLATE.xml (every element and attribute of the format, a wooden block in the
+// collapsing water column among them) generates and runs; bodies.csv has the block's rows from
+// t = 0 to the end, and the block moves with the water (it is carried down as the column falls).
+TEST(RigidCoupling, TemplateCaseRunsWithItsBlock) {
+  std::ifstream in(std::string(TALUS_SOURCE_DIR) + "/xml_cases/TEMPLATE.xml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  test::ScratchDir dir;
+  test::gencase_and_run(ss.str(), dir.str(), 0.1);
+  const auto rows = bodies_csv(dir.str());
+  ASSERT_GE(rows.size(), 10u);  // bodies_every = 0.01 s
+  EXPECT_EQ(rows.front()[0], 0.0);
+  EXPECT_NEAR(rows.back()[0], 0.1, 1e-12);
+  const double dy = rows.back()[3] - rows.front()[3];
+  std::printf("[TEMPLATE] block centre moved %.4f m vertically over %.2f s\n", dy, rows.back()[0]);
+  EXPECT_LT(dy, 0);
+}
+
+// Archimedes: a 0.1 m square block of density 600 released at rest with half its height in a
+// still water tank (hydrostatic start) bobs and settles at a draft of 0.6 x 0.1 m, where its
+// weight equals the weight of the water it displaces. Tolerance: a quarter dp on the draft
+// (the wall surface of the Adami boundary sits dp/2 outside the block's last particle layer,
+// so an error of that order is the resolution's).
+TEST(RigidCoupling, FloatingBlockSettlesAtArchimedesDraft) {
+  const double dp = 0.02, H = 0.1, rho_b = 600;
+  const std::string xml = case_2d(
+      "float", R"(dp="0.02" hdp="1.5" cfl="0.2")",
+      R"(    <fluid name="water" rho0="1000" coefsound="20" visco="0.1" init="hydrostatic"/>
+    <wall name="tank"/>
+    <rock name="wood" rho="600"/>
+)",
+      R"(    <box material="tank" min="0 0" max="0.6 0.5" fill="shell" layers="3" open="top"/>
+    <box material="water" min="0 0" max="0.6 0.3"/>
+    <box material="wood" min="0.26 0.26" max="0.36 0.36"/>
+)",
+      R"(  <domain min="-0.1 -0.1" max="0.7 0.8"/>
+  <execution tmax="3" tout="0.5"/>
+  <output bodies_every="0.01"/>
+)");
+  test::ScratchDir dir;
+  test::gencase_and_run(xml, dir.str());
+  const auto rows = bodies_csv(dir.str());
+  double sum = 0;
+  int n = 0;
+  for (const auto& r : rows)
+    if (r[0] >= 2.0) sum += r[3], ++n;
+  const double yc = sum / n;
+  // The water keeps its area A_w (its particles x dp^2; the block's fill took the water where
+  // it overlapped), so the level is L = (A_w + H d) / W with d the draft; the block's base is
+  // at yc - H/2 = L - d, hence d = (A_w / W - yc + H/2) / (1 - H/W).
+  const LoadedCase lc = read_case(dir.str());
+  std::size_t nw = 0;
+  for (std::size_t i = 0; i < lc.parts.size(); ++i) nw += lc.def.materials[lc.parts.mat[i]].tag == "fluid";
+  const double W = 0.6, Aw = nw * dp * dp;
+  const double draft_sph = (Aw / W - yc + H / 2) / (1 - H / W);
+  const double expect = rho_b / 1000 * H;
+  std::printf("[floating block] mean centre over 2-3 s %.4f m: draft %.4f m (Archimedes %.4f m), "
+              "%.2f dp off\n",
+              yc, draft_sph, expect, (draft_sph - expect) / dp);
+  EXPECT_NEAR(draft_sph, expect, 0.25 * dp);
+}
