@@ -2,7 +2,7 @@
 # Runs a case of xml_cases/ end to end: gencase, run, VTU export, plots.
 #   tools/run_case.sh dambreak2d [extra talus run options, e.g. --tmax 0.5]
 # Outputs in out/NAME/: case.h5, parts.xmf (open in ParaView), vtk/parts.pvd, probes.csv,
-# run.log, probes.png and, for the dam break, dambreak.png.
+# run.log, probes.png, bodies.png (rigid bodies) and, for the dam break, dambreak.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 name=${1:?usage: tools/run_case.sh CASE [talus run options]}
@@ -15,6 +15,9 @@ out=out/$name
 "$talus" vtk "$out"
 if [ -f "$out/probes.csv" ]; then
   python3 tools/plot_probes.py "$out/probes.csv" -o "$out/probes.png"
+fi
+if [ -f "$out/bodies.csv" ]; then
+  python3 tools/plot_bodies.py "$out" --png "$out/bodies.png"
 fi
 case "$name" in
   dambreak2d*) python3 tools/plot_dambreak.py "$out" ;;
