@@ -253,23 +253,27 @@ double drift_after(const std::string& out, double t_from) {
   return d;
 }
 
+// The study's soil (with `soil_extra` attributes) `top` m deep in a 1.2 m wide open tank at
+// dp 0.04, and a granite (rho 2650) box rock from rock_min to rock_max; bodies.csv every 0.01 s.
+std::string rock_in_tank_case(const std::string& name, const std::string& soil_extra, double top,
+                              const std::string& rock_min, const std::string& rock_max, double tmax) {
+  return case_2d(name, R"(dp="0.04" hdp="1.5" cfl="0.2")",
+                 std::string(kStudySoil) + soil_extra +
+                     "/>\n    <wall name=\"tank\"/>\n    <rock name=\"granite\" rho=\"2650\"/>\n",
+                 "    <box material=\"tank\" min=\"0 0\" max=\"1.2 0.8\" fill=\"shell\" layers=\"3\" open=\"top\"/>\n"
+                 "    <box material=\"soil\" min=\"0 0\" max=\"1.2 " + std::to_string(top) + "\"/>\n"
+                 "    <box material=\"granite\" min=\"" + rock_min + "\" max=\"" + rock_max + "\"/>\n",
+                 "  <execution tmax=\"" + std::to_string(tmax) + "\" tout=\"0.5\"/>\n  <output bodies_every=\"0.01\"/>\n");
+}
+
 }  // namespace
 
 // A 0.2 m rock (rho 2650) set on a 0.4 m soil bed, off centre: it settles under the Bui-Fukagawa
 // damping of the first second, then moves less than 1 % dp over the next second, undamped.
 TEST(RigidCoupling, RockOnSoilBedSettlesAndDoesNotDrift) {
   const double dp = 0.04;
-  const std::string xml = case_2d(
-      "bed", R"(dp="0.04" hdp="1.5" cfl="0.2")",
-      std::string(kStudySoil) + " damping=\"0.05\" damping_until=\"1\"/>\n    <wall name=\"tank\"/>\n"
-      "    <rock name=\"granite\" rho=\"2650\"/>\n",
-      R"(    <box material="tank" min="0 0" max="1.2 0.8" fill="shell" layers="3" open="top"/>
-    <box material="soil" min="0 0" max="1.2 0.4"/>
-    <box material="granite" min="0.36 0.4" max="0.56 0.6"/>
-)",
-      R"(  <execution tmax="2" tout="0.5"/>
-  <output bodies_every="0.01"/>
-)");
+  const std::string xml = rock_in_tank_case("bed", " damping=\"0.05\" damping_until=\"1\"", 0.4,
+                                            "0.36 0.4", "0.56 0.6", 2);
   test::ScratchDir dir;
   test::gencase_and_run(xml, dir.str());
   const auto rows = bodies_csv(dir.str());
@@ -285,16 +289,7 @@ TEST(RigidCoupling, RockOnSoilBedSettlesAndDoesNotDrift) {
 // no damping: it moves less than 1 % dp over 1 s.
 TEST(RigidCoupling, BuriedRockStaysInPlace) {
   const double dp = 0.04;
-  const std::string xml = case_2d(
-      "buried", R"(dp="0.04" hdp="1.5" cfl="0.2")",
-      std::string(kStudySoil) + "/>\n    <wall name=\"tank\"/>\n    <rock name=\"granite\" rho=\"2650\"/>\n",
-      R"(    <box material="tank" min="0 0" max="1.2 0.8" fill="shell" layers="3" open="top"/>
-    <box material="soil" min="0 0" max="1.2 0.6"/>
-    <box material="granite" min="0.36 0.2" max="0.56 0.4"/>
-)",
-      R"(  <execution tmax="1" tout="0.5"/>
-  <output bodies_every="0.01"/>
-)");
+  const std::string xml = rock_in_tank_case("buried", "", 0.6, "0.36 0.2", "0.56 0.4", 1);
   test::ScratchDir dir;
   test::gencase_and_run(xml, dir.str());
   const double d = drift_after(dir.str(), 0.0);
