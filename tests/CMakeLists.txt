@@ -45,6 +45,10 @@ if("soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
   # Rocks as rigid bodies in soil and fluid: free flight, momentum, rest, burial, impact.
   target_sources(verification_tests PRIVATE verification/test_rigid_coupling.cpp)
 endif()
+if("rigid" IN_LIST TALUS_MODULES)
+  # DEM contacts: impact restitution, friction on a tilted wall, sliding, a stack, a collision.
+  target_sources(verification_tests PRIVATE verification/test_dem_contacts.cpp)
+endif()
 
 talus_gtest(validation_tests validation
   validation/test_dambreak.cpp)

@@ -18,6 +18,7 @@ struct LatticePoint {
   Eigen::Vector3d vel;
   Eigen::Vector3d normal;  // solids: unit wall normal towards the continuum side
   std::int32_t body;       // rigid body index, -1 for none
+  double surface;          // solids: Euclidean distance to the shape's surface (along normal)
 };
 
 constexpr std::int64_t kAxisBits = 21;
@@ -222,6 +223,20 @@ void make_bodies(const CaseDef& cd, GeneratedParticles& out) {
     const rigid::MassSpec ms = g.body_mass > 0 ? rigid::MassSpec::total_mass(g.body_mass)
                                                : rigid::MassSpec::density(cd.materials[g.material].density);
     shape_mass_properties(g, ms, D, b);
+    switch (g.shape) {
+      case ShapeKind::Box:
+        b.shape = 0;
+        b.shape_data = {g.lo[0], g.lo[1], g.lo[2], g.hi[0], g.hi[1], g.hi[2]};
+        break;
+      case ShapeKind::Circle:
+        b.shape = 1;
+        b.shape_data = {g.center[0], g.center[1], g.center[2], g.radius};
+        break;
+      case ShapeKind::Polygon:
+        b.shape = 2;
+        for (const auto& v : g.polygon) b.shape_data.insert(b.shape_data.end(), {v.x(), v.y()});
+        break;
+    }
     b.vel = g.vel;
     b.omega = g.omega;
     b.particles = idx.size();
@@ -336,7 +351,7 @@ GeneratedParticles generate_particles(const CaseDef& cd) {
             const bool solid = cd.materials[g.material].kind == MaterialKind::Solid;
             lattice[key] = LatticePoint{static_cast<std::uint16_t>(g.material), g.vel,
                                         solid ? wall_normal(g, p, D, dp) : Eigen::Vector3d::Zero(),
-                                        g.body};
+                                        g.body, solid ? std::abs(euclid_distance(g, p, D)) : 0.0};
           }
           ++touched;
         }
@@ -373,6 +388,7 @@ GeneratedParticles generate_particles(const CaseDef& cd) {
     out.pos.emplace_back((i + 0.5) * dp, (j + 0.5) * dp, D == 3 ? (k + 0.5) * dp : 0.0);
     out.vel.push_back(lp.vel);
     out.normal.push_back(lp.normal);
+    out.surface.push_back(lp.surface);
     out.mat.push_back(lp.mat);
     out.rho.push_back(m.density);
     out.mass.push_back(m.density * vol);

@@ -16,6 +16,7 @@ namespace talus {
 struct GeneratedParticles {
   std::vector<Eigen::Vector3d> pos, vel;  // z = 0 in 2D
   std::vector<Eigen::Vector3d> normal;    // solids: unit normal towards the continuum; else 0
+  std::vector<double> surface;            // solids: distance to the surface of their shape; else 0
   std::vector<std::uint16_t> mat;
   std::vector<double> mass, rho;
   std::vector<std::uint32_t> id;

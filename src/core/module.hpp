@@ -60,12 +60,15 @@ class Module {
   virtual std::string state_name() const { return ""; }
   virtual Fields state() const { return {}; }
   virtual void restore_state(Simulation<D>&, const Fields&) {}
-  // A time series the driver writes to <series_name()>.csv (bodies.csv): its header line, and
-  // the rows for the current time (one line or several, each ending in a newline). Sampled
-  // every <output bodies_every>, flushed at each snapshot, cut back to the snapshot on resume.
-  virtual std::string series_name() const { return ""; }
-  virtual std::string series_header() const { return ""; }
-  virtual std::string series_rows(const Simulation<D>&) const { return ""; }
+  // Time series the driver writes to <name>.csv (bodies.csv, contacts.csv): for series k its
+  // header line, and the rows for the current time (none, one or several lines, each ending in
+  // a newline, each starting with the time). Sampled every <output bodies_every>, flushed at
+  // each snapshot, cut back to the snapshot on resume.
+  virtual std::vector<std::string> series_names() const { return {}; }
+  virtual std::string series_header(std::size_t) const { return ""; }
+  virtual std::string series_rows(std::size_t, const Simulation<D>&) const { return ""; }
+  // Figures for the end of run.log (after the run's own).
+  virtual void log_summary(std::ostream&) const {}
   // Makes the next neighbours() rebuild its grid from scratch. The driver calls it at every
   // snapshot, so that a resumed run and an uninterrupted one sort at the same steps.
   virtual void reset_neighbours() {}

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace talus {
 
@@ -23,6 +24,10 @@ struct RigidBodyDef {
   Eigen::Matrix3d particle_inertia = Eigen::Matrix3d::Zero();
   // Initial motion: velocity of the centre and angular velocity (2D: omega(2) about +z).
   Eigen::Vector3d vel = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  // The shape, for the contacts, in world coordinates at t = 0: kind 0 box (lo xyz, hi xyz),
+  // 1 disc or sphere (centre xyz, radius), 2 polygon (x y of each vertex).
+  int shape = 0;
+  std::vector<double> shape_data;
 };
 
 }  // namespace talus

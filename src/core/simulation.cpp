@@ -29,7 +29,8 @@ Simulation<D>::Simulation(const Constants& c, std::vector<MaterialDef> mats, con
       solid_normal(solids.template add<Vec<D>>("normal", true)),
       solid_force(solids.template add<Vec<D>>("force", false)),
       solid_body(solids.template add<std::int32_t>("body", true)),
-      solid_acc(solids.template add<Vec<D>>("acc", true)) {
+      solid_acc(solids.template add<Vec<D>>("acc", true)),
+      solid_surface(solids.template add<double>("surface", true)) {
   noslip_of_mat.assign(materials.size(), 1);
 }
 

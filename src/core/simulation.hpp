@@ -69,6 +69,9 @@ class Simulation {
   // moved (solids_moved), so that the solid grid is re-sorted in time.
   std::vector<std::int32_t>& solid_body;
   std::vector<Vec<D>>& solid_acc;
+  // Distance from each solid particle to the surface of the shape that made it, along its
+  // normal: x + surface n is a point of the wall's (or rock's) exact surface (DEM contacts).
+  std::vector<double>& solid_surface;
   std::vector<RigidBodyDef> bodies;
 
   std::vector<std::unique_ptr<Module<D>>> modules;

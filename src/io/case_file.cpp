@@ -93,6 +93,16 @@ void write_bodies(H5File& f, const std::vector<RigidBodyDef>& b) {
   f.write("bodies/particle_mass", pmass.data(), n);
   f.write("bodies/particle_com", flat3b(b, &RigidBodyDef::particle_com).data(), n, 3);
   f.write("bodies/particle_inertia", flat9(b, &RigidBodyDef::particle_inertia).data(), n, 9);
+  std::vector<std::uint32_t> shape, offset{0};
+  std::vector<double> data;
+  for (const auto& x : b) {
+    shape.push_back(static_cast<std::uint32_t>(x.shape));
+    data.insert(data.end(), x.shape_data.begin(), x.shape_data.end());
+    offset.push_back(static_cast<std::uint32_t>(data.size()));
+  }
+  f.write("bodies/shape", shape.data(), n);
+  f.write("bodies/shape_offset", offset.data(), n + 1);
+  f.write("bodies/shape_data", data.data(), data.size());
 }
 
 std::vector<RigidBodyDef> read_bodies(const H5File& f, std::size_t num_materials) {
@@ -118,6 +128,15 @@ std::vector<RigidBodyDef> read_bodies(const H5File& f, std::size_t num_materials
   const auto pin = doubles("particle_inertia", 9);
   if (k != n || mat.size() != n || count.size() != n)
     throw InputError(where + ": inconsistent body table (corrupt file?)");
+  const auto shape = f.read_u32("bodies/shape"), offset = f.read_u32("bodies/shape_offset");
+  const auto data = f.read_doubles("bodies/shape_data", cols);
+  if (shape.size() != n || offset.size() != n + 1 || offset.back() != data.size())
+    throw InputError(where + ": inconsistent body shapes (corrupt file?)");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (shape[i] > 2 || offset[i] > offset[i + 1]) throw InputError(where + ": bad body shape (corrupt file?)");
+    b[i].shape = static_cast<int>(shape[i]);
+    b[i].shape_data.assign(data.begin() + offset[i], data.begin() + offset[i + 1]);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (mat[i] >= num_materials) throw InputError(where + ": body material out of range (corrupt file?)");
     b[i].material = static_cast<int>(mat[i]);
@@ -164,6 +183,7 @@ void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedPar
     f.write("particles/pos", pos.data(), n, 3);
     f.write("particles/vel", vel.data(), n, 3);
     f.write("particles/normal", normal.data(), n, 3);
+    f.write("particles/surface", gp.surface.data(), n);
     f.write("particles/rho", gp.rho.data(), n);
     f.write("particles/mass", gp.mass.data(), n);
     f.write("particles/id", gp.id.data(), n);
@@ -205,12 +225,14 @@ LoadedCase read_case(const std::string& outdir) {
   g.pos = unflat3(f.read_doubles("particles/pos", cols));
   g.vel = unflat3(f.read_doubles("particles/vel", cols));
   g.normal = unflat3(f.read_doubles("particles/normal", cols));
+  g.surface = f.exists("particles/surface") ? f.read_doubles("particles/surface", cols)
+                                            : std::vector<double>(g.normal.size(), 0.0);
   g.rho = f.read_doubles("particles/rho", cols);
   g.mass = f.read_doubles("particles/mass", cols);
   g.id = f.read_u32("particles/id");
   const auto mat32 = f.read_u32("particles/mat");
   const std::size_t n = g.pos.size();
-  if (g.vel.size() != n || g.normal.size() != n || g.rho.size() != n || g.mass.size() != n || g.id.size() != n ||
+  if (g.vel.size() != n || g.normal.size() != n || g.surface.size() != n || g.rho.size() != n || g.mass.size() != n || g.id.size() != n ||
       mat32.size() != n || n != static_cast<std::size_t>(f.attr_long("", "num_particles")))
     throw InputError(path + ": particle arrays have inconsistent lengths (corrupt file?)");
   g.body = f.exists("particles/body") ? f.read_i32("particles/body") : std::vector<std::int32_t>(n, -1);

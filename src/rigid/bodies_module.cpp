@@ -94,15 +94,91 @@ void BodiesModule<D>::setup(Simulation<D>& sim, bool) {
     (*normal_b_)[j] = Rt * sim.solid_normal[j];
   }
   sim.solid_force_needed = true;
+  contact_.assign(nb, RigidLoads<D>{});
+  contact_mean_.assign(nb, RigidLoads<D>{});
+  setup_contacts(sim);
   place_particles(sim);
   std::fill(sim.solid_acc.begin(), sim.solid_acc.end(), Vec<D>::Zero());  // at rest until loaded
+}
+
+// The DEM view of the bodies (exact shapes in the body frame, contact materials) and of the
+// walls (the exact surface points of their first particle layer: x + surface n).
+template <int D>
+void BodiesModule<D>::setup_contacts(const Simulation<D>& sim) {
+  using Dem = rigid::DemContacts<D>;
+  std::vector<typename Dem::Body> db(body_.size());
+  dem_on_ = false;
+  for (std::size_t b = 0; b < body_.size(); ++b) {
+    const RigidBodyDef& d = def_[b];
+    const RockParams& r = rock_of_body_[b];
+    typename Dem::Body& x = db[b];
+    const rigid::Mat<D> Rt = rigid::rotation_matrix(body_[b].orientation).transpose();
+    const auto& v = d.shape_data;
+    if (d.shape == 0) {
+      x.shape.kind = rigid::BodyShape::Kind::Box;
+      for (int a = 0; a < 3; ++a) x.shape.half[a] = 0.5 * (v[3 + a] - v[a]);
+    } else if (d.shape == 1) {
+      x.shape.kind = rigid::BodyShape::Kind::Ball;
+      x.shape.radius = v[3];
+    } else {
+      x.shape.kind = rigid::BodyShape::Kind::Polygon;
+      if constexpr (D == 2)
+        for (std::size_t k = 0; k + 1 < v.size(); k += 2)
+          x.shape.polygon.push_back(Rt * (Vec<2>(v[k], v[k + 1]) - body_[b].x));
+    }
+    x.mass = d.mass;
+    x.E = r.E;
+    x.nu = r.nu;
+    x.restitution = r.restitution;
+    x.friction = r.friction;
+    x.active = r.contact;
+    dem_on_ = dem_on_ || r.contact;
+  }
+  std::vector<typename Dem::WallPoint> walls;
+  const auto& s = sim.solids;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    if (sim.solid_body[j] >= 0 || sim.solid_normal[j].norm() < 0.5) continue;
+    if (sim.solid_surface[j] > sim.dp * (1 + 1e-9)) continue;  // the first layer only
+    walls.push_back({Vec<D>(s.pos()[j] + sim.solid_surface[j] * sim.solid_normal[j]), sim.solid_normal[j],
+                     static_cast<int>(s.mat()[j])});
+  }
+  if (dem_on_) dem_.setup(std::move(db), std::move(walls), sim.dp);
 }
 
 template <int D>
 RigidLoads<D> BodiesModule<D>::total_load(std::size_t b, const Vec<D>& gravity) const {
   RigidLoads<D> L = load_[b];
-  L.force += body_[b].mass * gravity;
+  L.force += body_[b].mass * gravity + contact_[b].force;
+  L.torque += contact_[b].torque;
   return L;
+}
+
+template <int D>
+void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
+  const double hmax = dem_.max_substep();
+  const long n = std::max(1L, static_cast<long>(std::ceil(T / hmax - 1e-9)));
+  const double h = T / static_cast<double>(n);
+  const std::size_t nb = body_.size();
+  std::vector<RigidBody<D>> sub(nb);
+  std::vector<RigidLoads<D>> mid(nb), mean(nb);
+  for (long k = 0; k < n; ++k) {
+    for (std::size_t b = 0; b < nb; ++b) rigid::rigid_predict(body_[b], sub[b], total_load(b, gravity_), h);
+    for (auto& L : mid) L = RigidLoads<D>{};
+    dem_.evaluate(body_, h, mid);
+    contact_ = mid;
+    for (std::size_t b = 0; b < nb; ++b) {
+      rigid::rigid_correct(body_[b], sub[b], total_load(b, gravity_), h);
+      mean[b].force += (h / T) * mid[b].force;
+      mean[b].torque += (h / T) * mid[b].torque;
+    }
+  }
+  if (keep) {
+    contact_mean_ = mean;
+    ++steps_with_contacts_;
+    substeps_ += n;
+    max_substeps_ = std::max(max_substeps_, n);
+    sub_dt_min_ = sub_dt_min_ > 0 ? std::min(sub_dt_min_, h) : h;
+  }
 }
 
 template <int D>
@@ -155,15 +231,35 @@ void BodiesModule<D>::rates(Simulation<D>& sim) {
 
 template <int D>
 void BodiesModule<D>::predict(Simulation<D>& sim, double dt) {
-  for (std::size_t b = 0; b < body_.size(); ++b)
-    rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
+  substep_ = dem_on_ && dem_.find_candidates(body_, dt);
+  if (!substep_) {
+    dem_.contacts.clear();
+    for (auto& L : contact_) L = RigidLoads<D>{};
+    for (auto& L : contact_mean_) L = RigidLoads<D>{};
+    for (std::size_t b = 0; b < body_.size(); ++b)
+      rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
+  } else {
+    // The half-step state by sub-steps over dt/2; the contact histories and loads of the
+    // step start are kept for the corrector, which starts again from there.
+    start_ = body_;
+    const auto histories = dem_.contacts;
+    const auto loads = contact_;
+    integrate_with_contacts(0.5 * dt, false);
+    dem_.contacts = histories;
+    contact_ = loads;
+  }
   place_particles(sim);
 }
 
 template <int D>
 void BodiesModule<D>::correct(Simulation<D>& sim, double dt) {
-  for (std::size_t b = 0; b < body_.size(); ++b)
-    rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
+  if (!substep_) {
+    for (std::size_t b = 0; b < body_.size(); ++b)
+      rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
+  } else {
+    body_ = start_;
+    integrate_with_contacts(dt, true);
+  }
   check_bodies(sim);
   place_particles(sim);
 }
@@ -189,24 +285,33 @@ void BodiesModule<D>::check_bodies(const Simulation<D>& sim) const {
 
 template <int D>
 typename Module<D>::Fields BodiesModule<D>::state() const {
-  std::vector<double> x, v, q, w, f, t, x0;
+  std::vector<double> x, v, q, w, f, t, x0, cf, ct, pair, ref, xi;
   for (std::size_t b = 0; b < body_.size(); ++b) {
     const RigidBody<D>& B = body_[b];
     put3<D>(x, B.x);
     put3<D>(v, B.v);
     put3<D>(f, load_[b].force);
     put3<D>(x0, x0_[b]);
+    put3<D>(cf, contact_[b].force);
     put(w, B.omega);
     put(t, load_[b].torque);
+    put(ct, contact_[b].torque);
     if constexpr (D == 2)
       q.push_back(B.orientation);
     else
       q.insert(q.end(), {B.orientation.w(), B.orientation.x(), B.orientation.y(), B.orientation.z()});
   }
+  // The contacts with their tangential springs: what a resumed run needs to go on exactly.
+  for (const auto& c : dem_.contacts) {
+    pair.insert(pair.end(), {static_cast<double>(c.a), static_cast<double>(c.b)});
+    put3<D>(ref, c.ref_normal);
+    put3<D>(xi, c.xi);
+  }
   constexpr int na = D == 2 ? 1 : 3;
-  return {{"x", {3, x}},      {"v", {3, v}},      {"orientation", {D == 2 ? 1 : 4, q}},
-          {"omega", {na, w}}, {"force", {3, f}},  {"torque", {na, t}},
-          {"x0", {3, x0}}};
+  return {{"x", {3, x}},          {"v", {3, v}},          {"orientation", {D == 2 ? 1 : 4, q}},
+          {"omega", {na, w}},     {"force", {3, f}},      {"torque", {na, t}},
+          {"x0", {3, x0}},        {"contact_force", {3, cf}}, {"contact_torque", {na, ct}},
+          {"contact_pair", {2, pair}}, {"contact_ref_normal", {3, ref}}, {"contact_xi", {3, xi}}};
 }
 
 template <int D>
@@ -221,6 +326,7 @@ void BodiesModule<D>::restore_state(Simulation<D>& sim, const typename Module<D>
   };
   const auto &x = need("x", 3), &v = need("v", 3), &q = need("orientation", D == 2 ? 1 : 4);
   const auto &w = need("omega", na), &fo = need("force", 3), &to = need("torque", na);
+  const auto &cf = need("contact_force", 3), &ct = need("contact_torque", na);
   for (std::size_t b = 0; b < nb; ++b) {
     RigidBody<D>& B = body_[b];
     for (int a = 0; a < D; ++a) {
@@ -228,31 +334,80 @@ void BodiesModule<D>::restore_state(Simulation<D>& sim, const typename Module<D>
       B.v[a] = v[3 * b + a];
       load_[b].force[a] = fo[3 * b + a];
     }
+    for (int a = 0; a < D; ++a) contact_[b].force[a] = cf[3 * b + a];
     if constexpr (D == 2) {
       B.orientation = q[b];
       B.omega = w[b];
       load_[b].torque = to[b];
+      contact_[b].torque = ct[b];
     } else {
       B.orientation = Eigen::Quaterniond(q[4 * b], q[4 * b + 1], q[4 * b + 2], q[4 * b + 3]);
       for (int a = 0; a < 3; ++a) {
         B.omega[a] = w[3 * b + a];
         load_[b].torque[a] = to[3 * b + a];
+        contact_[b].torque[a] = ct[3 * b + a];
       }
     }
+  }
+  auto rows = [&](const char* key, int nc) -> const std::vector<double>& {
+    auto it = f.find(key);
+    if (it == f.end() || it->second.first != nc || it->second.second.size() % nc)
+      throw InputError(std::string("snapshot: contact state '") + key + "' missing or malformed");
+    return it->second.second;
+  };
+  const auto &pair = rows("contact_pair", 2), &ref = rows("contact_ref_normal", 3), &xi = rows("contact_xi", 3);
+  const std::size_t nc = pair.size() / 2;
+  if (ref.size() != 3 * nc || xi.size() != 3 * nc) throw InputError("snapshot: contact state malformed");
+  dem_.contacts.clear();
+  for (std::size_t k = 0; k < nc; ++k) {
+    typename rigid::DemContacts<D>::Contact c;
+    c.a = static_cast<int>(pair[2 * k]);
+    c.b = static_cast<int>(pair[2 * k + 1]);
+    if (c.a < 0 || c.a >= static_cast<int>(nb) || c.b >= static_cast<int>(nb))
+      throw InputError("snapshot: contact between unknown bodies");
+    for (int a = 0; a < D; ++a) {
+      c.ref_normal[a] = ref[3 * k + a];
+      c.xi[a] = xi[3 * k + a];
+    }
+    dem_.contacts.push_back(c);
   }
   place_particles(sim);
 }
 
 template <int D>
-std::string BodiesModule<D>::series_header() const {
-  return D == 2 ? "time,body,name,x,y,angle,vx,vy,omega,fx,fy,torque,ux,uy"
-                : "time,body,name,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,ux,uy,uz";
+std::vector<std::string> BodiesModule<D>::series_names() const {
+  if (dem_on_) return {"bodies", "contacts"};
+  return {"bodies"};
 }
 
 template <int D>
-std::string BodiesModule<D>::series_rows(const Simulation<D>& sim) const {
+std::string BodiesModule<D>::series_header(std::size_t k) const {
+  if (k == 1)
+    return D == 2 ? "time,body,name,other,fn,ftx,fty,nx,ny,x,y,overlap,length,sliding"
+                  : "time,body,name,other,fn,ftx,fty,ftz,nx,ny,nz,x,y,z,overlap,area,sliding";
+  return D == 2 ? "time,body,name,x,y,angle,vx,vy,omega,fx,fy,torque,ux,uy,cfx,cfy,ctorque"
+                : "time,body,name,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,ux,uy,uz,"
+                  "cfx,cfy,cfz,ctx,cty,ctz";
+}
+
+template <int D>
+std::string BodiesModule<D>::series_rows(std::size_t k, const Simulation<D>& sim) const {
   std::ostringstream o;
   o << std::setprecision(12);
+  if (k == 1) {
+    // One row per contact of the latest sub-step: the force on `body` from `other` (a body's
+    // name or wall:<material>), its normal and point, the overlap area (2D: m^2 per m) and the
+    // contact length (2D) or area (3D).
+    for (const auto& c : dem_.contacts) {
+      o << sim.time << "," << c.a << "," << def_[c.a].name << ","
+        << (c.b >= 0 ? def_[c.b].name : "wall:" + sim.materials[-1 - c.b].name) << "," << c.f_n;
+      for (int a = 0; a < D; ++a) o << "," << c.f_t[a];
+      for (int a = 0; a < D; ++a) o << "," << c.normal[a];
+      for (int a = 0; a < D; ++a) o << "," << c.point[a];
+      o << "," << c.overlap << "," << c.length << "," << (c.sliding ? 1 : 0) << "\n";
+    }
+    return o.str();
+  }
   for (std::size_t b = 0; b < body_.size(); ++b) {
     const RigidBody<D>& B = body_[b];
     o << sim.time << "," << b << "," << def_[b].name;
@@ -273,6 +428,11 @@ std::string BodiesModule<D>::series_rows(const Simulation<D>& sim) const {
     else
       for (int a = 0; a < 3; ++a) o << "," << load_[b].torque[a];
     for (int a = 0; a < D; ++a) o << "," << B.x[a] - x0_[b][a];
+    for (int a = 0; a < D; ++a) o << "," << contact_mean_[b].force[a];
+    if constexpr (D == 2)
+      o << "," << contact_mean_[b].torque;
+    else
+      for (int a = 0; a < 3; ++a) o << "," << contact_mean_[b].torque[a];
     o << "\n";
   }
   return o.str();
@@ -281,8 +441,15 @@ std::string BodiesModule<D>::series_rows(const Simulation<D>& sim) const {
 template <int D>
 void BodiesModule<D>::log_config(std::ostream& os) const {
   os << "rigid/bodies: " << body_.size() << " rigid bodies; loads = the continuum's reactions on\n"
-     << "  their particles (action = reaction) + gravity; drift-kick-drift integration (second\n"
-     << "  order, exact for constant loads); no contacts between bodies or with walls\n";
+     << "  their particles (action = reaction) + gravity + DEM contacts; drift-kick-drift\n"
+     << "  integration (second order, exact for constant loads)\n";
+  if (dem_on_)
+    os << "  DEM contacts: exact body shapes against each other and against the walls' surface\n"
+       << "  points; linear spring-dashpot K = E* L / l with the damping from the restitution\n"
+       << "  coefficient (exact relation), Cundall-Strack tangential spring k_t = 2/7 K with\n"
+       << "  Coulomb limit; sub-steps of 1/30 of the shortest contact time when a contact may occur\n";
+  else
+    os << "  no DEM contacts (every rock has contact=\"none\")\n";
   for (std::size_t b = 0; b < body_.size(); ++b) {
     const RigidBodyDef& d = def_[b];
     const RockParams& r = rock_of_body_[b];
@@ -295,8 +462,15 @@ void BodiesModule<D>::log_config(std::ostream& os) const {
       os << "principal I = [" << body_[b].inertia.diagonal().transpose() << "] kg m^2";
     os << "\n    contact material: E = " << r.E << " Pa, nu = " << r.nu
        << ", restitution = " << r.restitution << ", friction = " << r.friction
-       << " (for the DEM contacts; unused by rigid/bodies)\n";
+       << (r.contact ? "" : " (contacts off for this rock)") << "\n";
   }
+}
+
+template <int D>
+void BodiesModule<D>::log_summary(std::ostream& os) const {
+  if (!dem_on_) return;
+  os << "DEM contacts: " << steps_with_contacts_ << " steps with a possible contact, " << substeps_
+     << " sub-steps (at most " << max_substeps_ << " in a step, shortest " << sub_dt_min_ << " s)\n";
 }
 
 template class BodiesModule<2>;

@@ -6,13 +6,21 @@
 // a force and a torque about each body's centre, adds gravity, steps the body with the core's
 // drift-kick-drift scheme (rigid_predict / rigid_correct: second order, exact for constant
 // loads) and puts each particle at x + R r_b with velocity V + Omega x r and acceleration
-// A + alpha x r + Omega x (Omega x r). Rocks do not see each other or the walls here; contacts
-// are the DEM issue's.
+// A + alpha x r + Omega x (Omega x r).
+//
+// DEM contacts between bodies and with walls (dem_contacts.hpp) act inside the body update:
+// when a contact may occur during the step, the predictor and the corrector each integrate
+// the bodies in sub-steps short enough for the stiffest possible contact (a thirtieth of its
+// contact time), with the continuum's load of that stage held fixed and the contact forces
+// evaluated at every sub-step (the same drift-kick-drift, so a sub-stepped free flight is
+// still exact). The predictor's sub-steps work on a copy of the contact histories; the
+// corrector's are kept. Without a possible contact a step is one plain rigid step.
 #pragma once
 #include <vector>
 
 #include "core/module.hpp"
 #include "core/rigid_body_def.hpp"
+#include "rigid/dem_contacts.hpp"
 #include "rigid/rigid_motion.hpp"
 #include "rigid/rock_params.hpp"
 
@@ -34,13 +42,15 @@ class BodiesModule final : public Module<D> {
   std::string state_name() const override { return "bodies"; }
   typename Module<D>::Fields state() const override;
   void restore_state(Simulation<D>& sim, const typename Module<D>::Fields& f) override;
-  std::string series_name() const override { return "bodies"; }
-  std::string series_header() const override;
-  std::string series_rows(const Simulation<D>& sim) const override;
+  std::vector<std::string> series_names() const override;
+  std::string series_header(std::size_t k) const override;
+  std::string series_rows(std::size_t k, const Simulation<D>& sim) const override;
+  void log_summary(std::ostream& os) const override;
 
   // For the tests: the bodies now, and the continuum's load on each from the last evaluation.
   const std::vector<rigid::RigidBody<D>>& bodies() const { return body_; }
   const std::vector<rigid::RigidLoads<D>>& continuum_loads() const { return load_; }
+  const rigid::DemContacts<D>& contacts() const { return dem_; }
 
  private:
   // Moves every body particle to where its body is; records the largest move for the grid.
@@ -48,11 +58,20 @@ class BodiesModule final : public Module<D> {
   // The loads that step body b: the continuum's plus gravity.
   rigid::RigidLoads<D> total_load(std::size_t b, const Vec<D>& gravity) const;
   void check_bodies(const Simulation<D>& sim) const;
+  // Sub-stepped integration over T from the current state (contacts evaluated each sub-step).
+  void integrate_with_contacts(double T, bool keep);
+  void setup_contacts(const Simulation<D>& sim);
 
   std::vector<RigidBodyDef> def_;
   std::vector<RockParams> rock_of_body_;
   std::vector<rigid::RigidBody<D>> body_, start_;
   std::vector<rigid::RigidLoads<D>> load_;  // from the continuum, latest evaluation
+  rigid::DemContacts<D> dem_;
+  bool dem_on_ = false, substep_ = false;   // contacts built; this step needs sub-steps
+  std::vector<rigid::RigidLoads<D>> contact_;       // contact loads, latest sub-step
+  std::vector<rigid::RigidLoads<D>> contact_mean_;  // mean over the last corrector (impulse / dt)
+  long steps_with_contacts_ = 0, substeps_ = 0, max_substeps_ = 0;
+  double sub_dt_min_ = 0;
   std::vector<Vec<D>> x0_;                  // centres at t = 0, for the displacement output
   Vec<D> gravity_ = Vec<D>::Zero();
   std::vector<Vec<D>>* offset_ = nullptr;   // solids: body-frame offset from the centre

@@ -14,6 +14,7 @@ RockParams parse_rock(const XmlElem& e, const Constants&) {
   p.restitution = e.num_in("restitution", 0.5, 0, 1, true);
   p.friction = e.num_in("friction", 0.65, 0, inf);
   p.noslip = e.choice("slip", "noslip", {"noslip", "freeslip"}) == "noslip";
+  p.contact = e.choice("contact", "dem", {"dem", "none"}) == "dem";
   e.only_children({});
   e.finish();
   return p;

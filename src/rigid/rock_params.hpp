@@ -18,6 +18,7 @@ struct RockParams {
   double restitution = 0.5; // normal coefficient of restitution
   double friction = 0.65;   // kinetic (Coulomb) friction coefficient
   bool noslip = true;       // the continuum's no-slip condition on the rock surface
+  bool contact = true;      // DEM contacts with other bodies and walls (contact="dem")
 };
 
 // <rock name rho [E nu restitution friction slip]/>; every attribute checked.

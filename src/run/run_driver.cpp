@@ -92,6 +92,7 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
     sim.solid_normal[k] = gp.normal[solids[k]].head<D>();
     sim.solid_body[k] = gp.body[solids[k]];
     sim.solid_acc[k] = Vec<D>::Zero();
+    sim.solid_surface[k] = gp.surface[solids[k]];
   }
   sim.bodies = gp.bodies;
   const Registry& reg = Registry::instance();
@@ -236,22 +237,25 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
   // that is given, else a tenth of tout (a row per body per step would be most of the output).
   struct Series {
     Module<D>* mod;
+    std::size_t k;
     std::string path, header;
     std::ofstream os;
   };
   std::vector<Series> series;
   for (auto& m : sim.modules) {
-    if (m->series_name().empty()) continue;
-    Series sr{m.get(), out + "/" + m->series_name() + ".csv", m->series_header(), {}};
-    if (opt.resume) {
-      keep_probe_rows_until(sr.path, sr.header, sim.time);
-      sr.os.open(sr.path, std::ios::app);
-    } else {
-      sr.os.open(sr.path, std::ios::trunc);
+    const auto names = m->series_names();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      Series sr{m.get(), k, out + "/" + names[k] + ".csv", m->series_header(k), {}};
+      if (opt.resume) {
+        keep_probe_rows_until(sr.path, sr.header, sim.time);
+        sr.os.open(sr.path, std::ios::app);
+      } else {
+        sr.os.open(sr.path, std::ios::trunc);
+      }
+      if (!sr.os) throw RunError(sr.path + ": cannot write");
+      if (!opt.resume) sr.os << sr.header << "\n" << m->series_rows(k, sim);
+      series.push_back(std::move(sr));
     }
-    if (!sr.os) throw RunError(sr.path + ": cannot write");
-    if (!opt.resume) sr.os << sr.header << "\n" << m->series_rows(sim);
-    series.push_back(std::move(sr));
   }
   const double series_every =
       ex.bodies_every > 0 ? ex.bodies_every : ex.probe_every > 0 ? ex.probe_every : ex.tout / 10;
@@ -315,7 +319,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       }
       if (!series.empty() && sim.time >= next_series - eps) {
         const double t0 = omp_get_wtime();
-        for (auto& sr : series) sr.os << sr.mod->series_rows(sim);
+        for (auto& sr : series) sr.os << sr.mod->series_rows(sr.k, sim);
         sim.phases.output += omp_get_wtime() - t0;
         next_series = next_multiple(sim.time, series_every);
       }
@@ -368,6 +372,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       << "peak memory = " << peak_rss_bytes() << " bytes ("
       << (s.particles ? peak_rss_bytes() / static_cast<long>(s.particles) : 0)
       << " bytes/particle incl. the program)\n";
+  for (const auto& m : sim.modules) m->log_summary(log);
   log.flush();
   return s;
 }
