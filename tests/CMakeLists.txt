@@ -23,7 +23,8 @@ talus_gtest(unit_tests unit
   unit/test_io.cpp
   unit/test_simulation_guard.cpp
   unit/test_slope_stability.cpp
-  unit/test_rigid_body.cpp)
+  unit/test_rigid_body.cpp
+  unit/test_dem_laws.cpp)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp)
 endif()
