@@ -2,8 +2,8 @@
 """Checkpoint and resume (reliability issue, item 3): a run killed with SIGKILL at a random
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
-and eps_p; rocks: the bodies' state and the rock particles), the probe and body series and
-parts.xmf. Leftover temporaries are cleaned up.
+and eps_p; rocks: the bodies' state and the rock particles; DEM: the contacts' springs), the
+probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up.
 
   resume_check.py TALUS_EXE [--seed N]
 """
@@ -32,6 +32,8 @@ CASES = {
                                                         'radius="0.003"': 'radius="0.01"'}),
     # Rocks in sand: the bodies' state (/bodies) and the moving solids (group rock) must resume.
     "rock": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"'}),
+    # Rocks with DEM contacts (walls and each other): the contacts' tangential springs must resume.
+    "dem": ("rockfall_dem.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.5"'}),
 }
 # Datasets compared in every snapshot, by case: group/field.
 FIELDS = {
@@ -40,6 +42,10 @@ FIELDS = {
     "rock": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")],
+    "dem": [f"soil/{f}" for f in ("pos", "vel", "stress", "id")]
+    + [f"rock/{f}" for f in ("pos", "vel", "force", "body")]
+    + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "contact_force", "contact_pair",
+                               "contact_xi")],
 }
 
 
@@ -74,7 +80,7 @@ def compare(name, ref, got):
                 if x.shape != y.shape or not np.array_equal(x, y):
                     diff = np.max(np.abs(x - y)) if x.shape == y.shape else "shape"
                     problems.append(f"{os.path.basename(a)}: {f} differs (max |diff| {diff})")
-    for f in ("probes.csv", "bodies.csv", "parts.xmf"):
+    for f in ("probes.csv", "bodies.csv", "contacts.csv", "parts.xmf"):
         pa, pb = os.path.join(ref, f), os.path.join(got, f)
         if os.path.exists(pa) and open(pa).read() != open(pb).read():
             problems.append(f"{f} differs")
