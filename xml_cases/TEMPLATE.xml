@@ -55,11 +55,13 @@
     <wall name="tank" slip="noslip"/>
     <wall name="obstacle" slip="freeslip"/>
     <!-- Rigid bodies (module rigid/bodies): every fill of a <rock> material is one body, moved
-         by the continuum's reactions and gravity. rho: kg/m^3, > 0 (required). The contact
-         material, for the DEM contacts (not used by rigid/bodies): E (Pa, > 0, default 50e9),
-         nu (-1..0.5, default 0.25), restitution ((0, 1], default 0.5), friction (>= 0, default
-         0.65). slip: how the continuum sees its surface, noslip | freeslip (default noslip). -->
-    <rock name="wood" rho="600" E="10e9" nu="0.3" restitution="0.5" friction="0.5" slip="noslip"/>
+         by the continuum's reactions, gravity and DEM contacts. rho: kg/m^3, > 0 (required).
+         The contact material: E (Pa, > 0, default 50e9), nu (-1..0.5, default 0.25),
+         restitution ((0, 1], default 0.5), friction (>= 0, default 0.65). slip: how the
+         continuum sees its surface, noslip | freeslip (default noslip). contact: dem (contacts
+         with the other rocks and the walls, default) | none (passes through them). -->
+    <rock name="wood" rho="600" E="10e9" nu="0.3" restitution="0.5" friction="0.5" slip="noslip"
+          contact="dem"/>
   </materials>
 
   <!-- Geometry commands run in order on the lattice: a fill sets the material (and initial
