@@ -231,10 +231,9 @@ void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std:
     // Samples of one body inside the other, half weight each way; n is the force direction on a.
     auto probe = [&](int from, int into, double sign) {
       const Body& F = bodies_[from];
-      const Mat<D> Rit = R[into].transpose();
       for (std::size_t k = 0; k < F.samples.size(); ++k) {
         const Vec<D> p = B[from].x + R[from] * F.samples[k];
-        const Vec<D> q = Rit * (p - B[into].x);
+        const Vec<D> q = R[into].transpose() * (p - B[into].x);
         const double d = shape_distance<D>(bodies_[into].shape, q);
         if (d >= 0) continue;
         const Vec<D> n = sign * (R[into] * shape_normal<D>(bodies_[into].shape, q));
