@@ -239,3 +239,48 @@ TEST(DemContacts, TwoBodyCollisionConservesMomentum) {
   EXPECT_LT(dp_rel, 1e-12);
   EXPECT_LT(dl_rel, 1e-12);
 }
+
+// No energy from nowhere, no ejected rock: a spinning disc and a square thrown at 6 m/s into
+// the corner of an open box 2.88 m wide (E 50 GPa, e = 0.9, mu 0.65), 2 s. The rocks' total
+// mechanical energy (kinetic + potential) never rises more than 0.1 % above its start
+// (contacts and friction only take energy away), and both stay inside the box.
+TEST(DemContacts, RocksThrownIntoACornerNeverGainEnergy) {
+  test::ScratchDir dir;
+  std::string xml = dem_case("0 -9.81", "restitution=\"0.9\" friction=\"0.65\"",
+                             R"(    <box material="floor" min="-0.5 0" max="-0.38 1.2"/>
+    <box material="floor" min="2.5 0" max="2.62 1.2"/>
+    <circle material="granite" center="0.5 0.6" radius="0.1" vel="-6 -2" omega="15"/>
+    <box material="granite" min="0.9 0.3" max="1.1 0.5" vel="-6 3" omega="-4"/>
+)",
+                             2.0, 0.001);
+  test::gencase_and_run(xml, dir.str());
+  const LoadedCase lc = read_case(dir.str());
+  const auto tr = tracks(dir.str());
+  ASSERT_EQ(tr.size(), 2u);
+  ASSERT_EQ(tr[0].t.size(), tr[1].t.size());
+  // The two rocks may also hit each other: the energy that must not grow is their sum.
+  auto energy = [&](std::size_t k) {
+    double e = 0;
+    for (std::size_t b = 0; b < 2; ++b) {
+      const double M = lc.parts.bodies[b].mass, I = lc.parts.bodies[b].inertia(2, 2);
+      const Track& T = tr[b];
+      e += 0.5 * M * (T.vx[k] * T.vx[k] + T.vy[k] * T.vy[k]) + 0.5 * I * T.omega[k] * T.omega[k] + M * kG * T.y[k];
+    }
+    return e;
+  };
+  const double e0 = energy(0);
+  double emax = e0;
+  for (std::size_t k = 0; k < tr[0].t.size(); ++k) emax = std::max(emax, energy(k));
+  std::printf("[corner] energy %.2f J/m at start, at most %.2f (%+.4f %%), %.2f at the end\n", e0, emax,
+              100 * (emax / e0 - 1), energy(tr[0].t.size() - 1));
+  EXPECT_LT(emax, e0 * 1.001);
+  for (std::size_t b = 0; b < 2; ++b) {
+    const Track& T = tr[b];
+    const double xmin = *std::min_element(T.x.begin(), T.x.end()), xmax = *std::max_element(T.x.begin(), T.x.end());
+    const double ymin = *std::min_element(T.y.begin(), T.y.end());
+    std::printf("[corner] rock %zu: centre x in [%.3f, %.3f], lowest y %.3f m\n", b, xmin, xmax, ymin);
+    EXPECT_GT(xmin, -0.38);  // inside the walls' faces
+    EXPECT_LT(xmax, 2.5);
+    EXPECT_GT(ymin, 0.0);    // above the floor's face
+  }
+}
