@@ -34,6 +34,7 @@ add_library(talus_lib STATIC
   io/snapshot.cpp
   run/probes.cpp
   run/run_driver.cpp
+  run/sweep.cpp
   post/measure.cpp
   post/vtk_export.cpp
   post/slope_stability.cpp)

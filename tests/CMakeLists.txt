@@ -72,6 +72,16 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/resume_check.py
             $<TARGET_FILE:talus>)
   set_tests_properties(resume_after_sigkill PROPERTIES LABELS verification)
+  # talus sweep: killed and restarted, it skips what finished and resumes the rest; and the same
+  # sweep as a Slurm job array (skipped, exit 77, where no Slurm controller answers).
+  add_test(NAME sweep_kill_and_restart
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/sweep_check.py
+            $<TARGET_FILE:talus> local)
+  set_tests_properties(sweep_kill_and_restart PROPERTIES LABELS verification)
+  add_test(NAME sweep_slurm_job_array
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/sweep_check.py
+            $<TARGET_FILE:talus> slurm)
+  set_tests_properties(sweep_slurm_job_array PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/full_disk_check.py

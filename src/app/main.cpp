@@ -22,6 +22,7 @@
 #include "post/slope_stability.hpp"
 #include "post/vtk_export.hpp"
 #include "run/run_driver.hpp"
+#include "run/sweep.hpp"
 #ifdef TALUS_HAVE_SOIL
 #include "soil/soil_params.hpp"
 #endif
@@ -46,6 +47,7 @@ const char* kMainHelp =
     "  measure OUTDIR            probe time series from the snapshots (CSV)\n"
     "  vtk OUTDIR                one VTU file per snapshot, and a .pvd time series\n"
     "  fos CASE.xml              factor of safety of a 2D soil slope (Bishop, circular slips)\n"
+    "  sweep CASES... --out DIR  run a set of cases: local workers, resume, or a Slurm job array\n"
     "  modules                   list the physics modules and material types of this build\n"
     "\n"
     "`talus <command> --help` describes each command. Exit codes: 0 success, 2 bad input\n"
@@ -424,6 +426,56 @@ int cmd_fos(int argc, char** argv) {
   return 0;
 }
 
+const char* kSweepHelp =
+    "usage: talus sweep CASES... --out DIR [--workers N] [--threads T] [--tmax T]\n"
+    "                   [--list FILE] [--only K] [--slurm [--submit] [--sbatch-options OPTS]]\n"
+    "\n"
+    "Runs a set of cases, a parametric study: CASES are case files or directories (their *.xml,\n"
+    "sorted); --list FILE adds the case files listed in FILE, one per line. Case NAME.xml runs in\n"
+    "DIR/NAME/ (talus gencase, then talus run), its commands' output in DIR/NAME/sweep.log.\n"
+    "DIR/sweep.csv lists every case with its status, exit code and wall time.\n"
+    "\n"
+    "Started again, the sweep skips the cases that finished (DIR/NAME/sweep.done) and resumes\n"
+    "the ones that stopped part way from their last snapshot (talus run --resume).\n"
+    "\n"
+    "options:\n"
+    "  --workers N         cases run at the same time (default 1)\n"
+    "  --threads T         OpenMP threads per case (default: the cores / N)\n"
+    "  --tmax T            end time for every case (talus run --tmax)\n"
+    "  --only K            run case K alone (0-based, in the sweep's order): a job-array task\n"
+    "  --slurm             write DIR/sweep.sbatch, a Slurm job array of one task per case (each\n"
+    "                      runs this sweep with --only), and DIR/sweep_cases.txt; do not run\n"
+    "  --submit            with --slurm: submit it with sbatch; the job id goes to\n"
+    "                      DIR/slurm_job_id\n"
+    "  --sbatch-options S  with --slurm: one more #SBATCH line, e.g. \"--partition=long\"\n"
+    "  --quiet             no progress lines\n"
+    "\n"
+    "Exit status: 0 when every case finished, 1 when one failed (see its sweep.log), 2 for bad\n"
+    "options or case files.\n";
+
+int cmd_sweep(int argc, char** argv) {
+  const Args a(argc, argv, 2, {"slurm", "submit", "quiet"},
+               {"out", "workers", "threads", "tmax", "list", "only", "sbatch-options"});
+  SweepOptions o;
+  if (!a.has("out")) throw InputError("option --out DIR is required (talus sweep CASES... --out DIR)");
+  o.outdir = a.str("out");
+  std::vector<std::string> lists;
+  if (a.has("list")) lists.push_back(a.str("list"));
+  o.cases = collect_sweep_cases(a.positional(), lists);
+  o.workers = static_cast<int>(a.integer("workers", 1, 1, 1024));
+  o.threads = static_cast<int>(a.integer("threads", 0, 1, 4096));
+  o.tmax = a.num("tmax", 0);
+  if (a.has("tmax") && !(o.tmax > 0)) throw InputError("option --tmax: must be positive");
+  o.only = a.integer("only", -1, 0, 1L << 30);
+  o.slurm = a.flag("slurm");
+  o.submit = a.flag("submit");
+  if (o.submit && !o.slurm) throw InputError("option --submit needs --slurm");
+  o.sbatch_options = a.str("sbatch-options");
+  o.quiet = a.flag("quiet");
+  o.exe = fs::read_symlink("/proc/self/exe").string();
+  return run_sweep(o) == 0 ? 0 : 1;
+}
+
 int cmd_modules() {
   const Registry& r = Registry::instance();
   std::printf("modules:");
@@ -470,6 +522,10 @@ int main(int argc, char** argv) {
     if (cmd == "fos") {
       if (wants_help(argc, argv)) return std::fputs(kFosHelp, stdout), 0;
       return cmd_fos(argc, argv);
+    }
+    if (cmd == "sweep") {
+      if (wants_help(argc, argv)) return std::fputs(kSweepHelp, stdout), 0;
+      return cmd_sweep(argc, argv);
     }
     if (cmd == "modules") return cmd_modules();
     std::fprintf(stderr, "talus: unknown command '%s' (try talus --help)\n", cmd.c_str());

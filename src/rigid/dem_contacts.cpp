@@ -227,7 +227,8 @@ void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std:
       p.swp += wd * w.p;
     }
   }
-  for (const auto& [a, b] : pair_candidates_) {
+  for (const auto& ab : pair_candidates_) {
+    const int a = ab.first, b = ab.second;  // not a structured binding: lambdas capture these (C++17)
     // Samples of one body inside the other, half weight each way; n is the force direction on a.
     auto probe = [&](int from, int into, double sign) {
       const Body& F = bodies_[from];

@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""The earth-rock aggregate slope study (issue "The earth-rock aggregate slope study"): one
+parameterised slope case, expanded into the 27 cases (3 rock schemes x 9 slope angles) as case
+files that `talus sweep` runs. docs/study.md draws the geometry and gives the reasons.
+
+  tools/study_cases.py OUTDIR [--dp 0.05] [--tmax 5] [--height 12] [--quick]
+                              [--angles 25,27.5,...] [--schemes N,S,H]
+
+The case (SI units, 2D plane strain, y up):
+  - soil (Table 7 of the seed): rho 1800, E 15 MPa, nu 0.25, c 11 kPa, phi 19.8 deg, psi 0;
+    K0 = 1 - sin phi initial stress, then gravity alone to tmax (no damping);
+  - a slope of height H and angle theta: the crest runs CREST m back from its edge to a roller
+    (free-slip) wall at x = 0, the toe is at x = CREST + H / tan(theta), and a rigid no-slip base
+    at toe level extends RUNOUT m in front of it;
+  - rocks: none (N), 0.2 m squares (S) or 0.4 m squares (H), rho 1800, E 50 GPa, nu 0.25,
+    kinetic friction 0.65, restitution 0.5, on a regular square grid inside the slope body at
+    a clearance of one rock size from the surface, the back wall and the base. The grid pitch
+    is chosen so that the rocks cover 15.6 % of the slope body's area (the blending ratio of
+    the study), to 0.2 percentage points;
+  - probes (sampled every 0.01 s): P1 on the slope top 0.5 m behind the crest edge, 0.5 m
+    deep (horizontal displacement); P2 at the toe, 1 m inside the slope, 0.25 m above the base
+    (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil.
+--quick: dp 0.1 m, tmax 0.3 s, probes every 0.01 s: the whole sweep in minutes (CI).
+Writes OUTDIR/<scheme><angle>.xml (e.g. S45.xml, N27.5.xml) and OUTDIR/study_cases.csv (case,
+scheme, angle, rocks, blending ratio, pitch). Python standard library only.
+"""
+import argparse
+import math
+import os
+import sys
+
+SOIL = ('<soil name="soil" rho="1800" E="15e6" nu="0.25" c="11e3" phi="19.8" psi="0" '
+        'cone="plane-strain" plasticity="bui-rate" visco="0.1" k0="jaky"/>')
+ROCK = '<rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" friction="0.65"/>'
+SCHEMES = {"N": 0.0, "S": 0.2, "H": 0.4}
+ANGLES = [25 + 2.5 * k for k in range(9)]
+RATIO = 0.156
+CREST, RUNOUT = 10.0, 25.0
+
+
+def slope_polygon(H, theta_deg):
+    x_edge = CREST
+    x_toe = CREST + H / math.tan(math.radians(theta_deg))
+    return [(0.0, 0.0), (x_toe, 0.0), (x_edge, H), (0.0, H)]
+
+
+def inside_clear(x, y, a, H, theta_deg):
+    """Whether the square of side a centred at (x, y) lies in the slope body with a clearance
+    of one side from the surface, the back wall and the base."""
+    c = a  # clearance
+    if x - a / 2 < c or y - a / 2 < c or y + a / 2 > H - c:
+        return False
+    # Distance of the square's corners from the slope face, which passes through the toe and
+    # the crest edge: every corner at least c inside.
+    t = math.radians(theta_deg)
+    x_toe = CREST + H / math.tan(t)
+    nx, ny = math.sin(t), math.cos(t)  # outward normal of the face
+    for cx in (x - a / 2, x + a / 2):
+        for cy in (y - a / 2, y + a / 2):
+            if (cx - x_toe) * nx + cy * ny > -c:
+                return False
+    return True
+
+
+def rock_grid(a, H, theta_deg, dp):
+    """Rock centres on a square grid whose pitch gives the blending ratio; positions on the
+    lattice (edges on multiples of dp). Returns (centres, ratio, pitch)."""
+    area = 0.5 * (CREST + CREST + H / math.tan(math.radians(theta_deg))) * H
+    best = None
+    p0 = a / math.sqrt(RATIO)
+    k = 0
+    # Pitches in steps of dp around the ideal one; the grid starts one pitch from the corner.
+    while True:
+        p = round(p0 / dp) * dp + (k // 2 + 1) * dp * (1 if k % 2 else -1) if k else round(p0 / dp) * dp
+        k += 1
+        if p < a + dp or k > 400:
+            break
+        centres = []
+        ny, nx = int(H / p) + 1, int((CREST + H / math.tan(math.radians(theta_deg))) / p) + 1
+        for j in range(ny):
+            for i in range(nx):
+                x = round((a + a / 2 + i * p) / dp) * dp
+                y = round((a + a / 2 + j * p) / dp) * dp
+                if inside_clear(x, y, a, H, theta_deg):
+                    centres.append((x, y))
+        r = len(centres) * a * a / area
+        if best is None or abs(r - RATIO) < abs(best[1] - RATIO):
+            best = (centres, r, p)
+        if abs(r - RATIO) < 0.002:
+            break
+    return best
+
+
+def fmt(v):
+    return ("%.6f" % v).rstrip("0").rstrip(".")
+
+
+def case_xml(scheme, theta, H, dp, tmax, tout, every):
+    poly = slope_polygon(H, theta)
+    x_toe = poly[1][0]
+    base_end = x_toe + RUNOUT
+    name = "%s%s" % (scheme, fmt(theta))
+    a = SCHEMES[scheme]
+    rocks, ratio, pitch = ([], 0.0, 0.0) if a == 0 else rock_grid(a, H, theta, dp)
+    top = H + 2.0
+    p1 = (CREST - 0.5, H - 0.5)
+    p2 = (x_toe - 1.0, 0.25)
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        '<!-- Earth-rock aggregate slope study, case %s: scheme %s (%s), slope angle %s deg, height %s m.'
+        % (name, scheme, {"N": "no rocks", "S": "0.2 m rocks", "H": "0.4 m rocks"}[scheme], fmt(theta), fmt(H)),
+        '     Generated by tools/study_cases.py (docs/study.md); %d rocks, blending ratio %.2f %%. -->'
+        % (len(rocks), 100 * ratio),
+        '<talus version="1" name="%s" dim="2">' % name,
+        '  <constants dp="%s" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>' % fmt(dp),
+        "  <materials>",
+        "    " + SOIL,
+        '    <wall name="base" slip="noslip"/>',
+        '    <wall name="roller" slip="freeslip"/>',
+    ]
+    if rocks:
+        lines.append("    " + ROCK)
+    lines += [
+        "  </materials>",
+        "  <geometry>",
+        '    <box material="base" min="0 0" max="%s %s" fill="shell" layers="3" open="top,right"/>' % (fmt(base_end), fmt(top)),
+        '    <box material="roller" min="0 0" max="%s %s" fill="shell" layers="3" open="top,right,bottom"/>' % (fmt(base_end), fmt(top)),
+        '    <polygon material="soil" points="%s"/>' % "  ".join("%s %s" % (fmt(x), fmt(y)) for x, y in poly),
+    ]
+    for k, (x, y) in enumerate(rocks):
+        lines.append('    <box material="rock" name="r%d" min="%s %s" max="%s %s"/>'
+                     % (k, fmt(x - a / 2), fmt(y - a / 2), fmt(x + a / 2), fmt(y + a / 2)))
+    lines += [
+        "  </geometry>",
+        '  <domain min="-1 -1" max="%s %s"/>' % (fmt(base_end + 1), fmt(top + 4)),
+        '  <execution tmax="%s" tout="%s"/>' % (fmt(tmax), fmt(tout)),
+        '  <probes every="%s">' % fmt(every),
+        '    <material name="P1" pos="%s %s" radius="%s"/>' % (fmt(p1[0]), fmt(p1[1]), fmt(1.2 * dp)),
+        '    <material name="P2" pos="%s %s" radius="%s"/>' % (fmt(p2[0]), fmt(p2[1]), fmt(1.2 * dp)),
+        '    <energy name="soil" material="soil"/>',
+        "  </probes>",
+    ]
+    if rocks:
+        lines.append('  <output bodies_every="%s"/>' % fmt(max(every, 0.05)))
+    lines += ["</talus>", ""]
+    return name, "\n".join(lines), len(rocks), ratio, pitch
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("outdir")
+    ap.add_argument("--dp", type=float, default=0.05)
+    ap.add_argument("--tmax", type=float, default=5.0)
+    ap.add_argument("--tout", type=float, default=0.25)
+    ap.add_argument("--every", type=float, default=0.01)
+    ap.add_argument("--height", type=float, default=12.0)
+    ap.add_argument("--quick", action="store_true", help="dp 0.1, tmax 0.3 s (CI)")
+    ap.add_argument("--angles", default=",".join(fmt(a) for a in ANGLES))
+    ap.add_argument("--schemes", default="N,S,H")
+    args = ap.parse_args()
+    if args.quick:
+        args.dp, args.tmax, args.tout = 0.1, 0.3, 0.1
+    try:
+        angles = [float(a) for a in args.angles.split(",")]
+    except ValueError:
+        sys.exit("study_cases.py: error: --angles takes comma-separated numbers")
+    schemes = args.schemes.split(",")
+    for s in schemes:
+        if s not in SCHEMES:
+            sys.exit("study_cases.py: error: unknown scheme %r (N, S, H)" % s)
+    for a in SCHEMES.values():
+        if a and abs(a / args.dp - round(a / args.dp)) > 1e-9:
+            sys.exit("study_cases.py: error: dp %g does not divide the rock sizes 0.2 and 0.4 m" % args.dp)
+    os.makedirs(args.outdir, exist_ok=True)
+    rows = ["case,scheme,angle_deg,height_m,rocks,blending_ratio,pitch_m"]
+    for s in schemes:
+        for t in angles:
+            name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout, args.every)
+            with open(os.path.join(args.outdir, name + ".xml"), "w") as f:
+                f.write(xml)
+            rows.append("%s,%s,%s,%s,%d,%.4f,%s" % (name, s, fmt(t), fmt(args.height), n, ratio, fmt(pitch)))
+            print("%-7s %3d rocks, blending ratio %5.2f %%%s" % (name, n, 100 * ratio,
+                                                                   ", pitch %s m" % fmt(pitch) if n else ""))
+    with open(os.path.join(args.outdir, "study_cases.csv"), "w") as f:
+        f.write("\n".join(rows) + "\n")
+    print("wrote %d cases to %s" % (len(rows) - 1, args.outdir))
+
+
+if __name__ == "__main__":
+    main()
