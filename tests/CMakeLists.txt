@@ -82,6 +82,13 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/sweep_check.py
             $<TARGET_FILE:talus> slurm)
   set_tests_properties(sweep_slurm_job_array PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
+  # The slope study's quick mode: 27 cases at dp 0.1 to 0.1 s through talus sweep and the figures.
+  if("rigid" IN_LIST TALUS_MODULES)
+    add_test(NAME study_quick_mode
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/study_quick_check.py
+              $<TARGET_FILE:talus>)
+    set_tests_properties(study_quick_mode PROPERTIES LABELS verification)
+  endif()
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/full_disk_check.py

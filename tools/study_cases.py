@@ -20,7 +20,7 @@ The case (SI units, 2D plane strain, y up):
   - probes (sampled every 0.01 s): P1 on the slope top 0.5 m behind the crest edge, 0.5 m
     deep (horizontal displacement); P2 at the toe, 1 m inside the slope, 0.25 m above the base
     (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil.
---quick: dp 0.1 m, tmax 0.3 s, probes every 0.01 s: the whole sweep in minutes (CI).
+--quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
 Writes OUTDIR/<scheme><angle>.xml (e.g. S45.xml, N27.5.xml) and OUTDIR/study_cases.csv (case,
 scheme, angle, rocks, blending ratio, pitch). Python standard library only.
 """
@@ -154,12 +154,12 @@ def main():
     ap.add_argument("--tout", type=float, default=0.25)
     ap.add_argument("--every", type=float, default=0.01)
     ap.add_argument("--height", type=float, default=12.0)
-    ap.add_argument("--quick", action="store_true", help="dp 0.1, tmax 0.3 s (CI)")
+    ap.add_argument("--quick", action="store_true", help="dp 0.1, tmax 0.1 s (CI)")
     ap.add_argument("--angles", default=",".join(fmt(a) for a in ANGLES))
     ap.add_argument("--schemes", default="N,S,H")
     args = ap.parse_args()
     if args.quick:
-        args.dp, args.tmax, args.tout = 0.1, 0.3, 0.1
+        args.dp, args.tmax, args.tout = 0.1, 0.1, 0.05
     try:
         angles = [float(a) for a in args.angles.split(",")]
     except ValueError:

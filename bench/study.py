@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""The full slope study (issue "The earth-rock aggregate slope study", item 5): the 27 cases of
+tools/study_cases.py at dp 0.05 m to t = 5 s, run by `talus sweep` (resumable: start it again
+after an interruption and it goes on), then tools/study_figures.py. Records the wall time of
+every case (sweep.csv) and of the whole study.
+
+  bench/study.py [--out out/study] [--workers 1] [--threads 2] [--dp 0.05] [--slurm]
+
+With --slurm the sweep is submitted as a job array instead (talus sweep --slurm --submit);
+run bench/study.py again without --slurm once the jobs are done to draw the figures (the sweep
+then finds every case finished). Estimated cost on the 2-core development machine: about 12
+minutes per case (110,000 particles, 33,000 steps), 5 to 6 hours for the study.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "study"))
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--dp", type=float, default=0.05)
+    ap.add_argument("--slurm", action="store_true")
+    args = ap.parse_args()
+    talus = os.path.join(ROOT, "build", "release", "talus")
+    cases = os.path.join(args.out, "cases")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--dp", str(args.dp)],
+                   check=True)
+    cmd = [talus, "sweep", cases, "--out", os.path.join(args.out, "runs"), "--workers", str(args.workers),
+           "--threads", str(args.threads)]
+    if args.slurm:
+        sys.exit(subprocess.run(cmd + ["--slurm", "--submit"]).returncode)
+    t0 = time.time()
+    rc = subprocess.run(cmd).returncode
+    wall = time.time() - t0
+    print("study: sweep wall time %.0f s (%.2f h), exit %d" % (wall, wall / 3600, rc))
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_figures.py"), cases,
+                    os.path.join(args.out, "runs"), "--time", "5", "--outdir", args.out], check=True)
+    sys.exit(rc)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""The slope study's quick mode (issue "The earth-rock aggregate slope study", item 5): the
+whole pipeline on all 27 cases at dp 0.1 m to t = 0.1 s: tools/study_cases.py --quick,
+`talus sweep` with 2 workers, tools/study_figures.py. Checks that every case finished, that the
+results table has the 27 rows and every figure was written, and one physical property that
+holds already at 0.1 s: in each scheme the slope top (P1) moves more the steeper the slope
+(the elastic response to gravity; the failure itself needs the full study).
+
+  study_quick_check.py TALUS_EXE [--keep DIR]
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+
+
+def main():
+    talus = sys.argv[1]
+    work = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else tempfile.mkdtemp(prefix="talus_study_")
+    cases, out = os.path.join(work, "cases"), os.path.join(work, "out")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--quick"], check=True,
+                   stdout=subprocess.DEVNULL)
+    r = subprocess.run([talus, "sweep", cases, "--out", out, "--workers", "2", "--threads", "1", "--quiet"])
+    problems = [] if r.returncode == 0 else [f"talus sweep exited {r.returncode}"]
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_figures.py"), cases, out, "--time", "5"],
+                   check=True, stdout=subprocess.DEVNULL)
+    rows = list(csv.DictReader(open(os.path.join(out, "study_results.csv"))))
+    if len(rows) != 27:
+        problems.append(f"study_results.csv has {len(rows)} rows, not 27")
+    unfinished = [x["case"] for x in rows if x["finished"] != "1"]
+    if unfinished:
+        problems.append("not finished: " + ", ".join(unfinished))
+    for f in ("fig6_velocity.png", "fig7_p1_time.png", "fig8_r_angle.png", "geometry.png"):
+        if not os.path.getsize(os.path.join(out, f)) > 10000:
+            problems.append(f"{f} missing or empty")
+    for s in "NSH":
+        r1 = [float(x["P1_R"]) for x in sorted((x for x in rows if x["scheme"] == s), key=lambda x: float(x["angle_deg"]))]
+        if any(b < a for a, b in zip(r1, r1[1:])):
+            problems.append(f"scheme {s}: P1 displacement does not grow with the angle: {r1}")
+    print("study quick mode: 27 cases, " + ("all finished, table and figures written, P1 grows with the angle"
+                                           if not problems else "; ".join(problems)))
+    sys.exit(1 if problems else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Results of the slope study (issue "The earth-rock aggregate slope study", item 4) from a
+`talus sweep` output directory and the case directory of tools/study_cases.py:
+
+  tools/study_figures.py CASES_DIR SWEEP_OUT [--time 5] [--outdir D]
+
+writes to D (default SWEEP_OUT):
+  study_results.csv  every case: scheme, angle, rocks, blending ratio, and at t = --time (or
+                     the last time every case reached, if earlier) the displacement of P1 and P2
+                     (ux, uy, R = |u|, m), whether the case ran to its end;
+  fig7_p1_time.png   displacement against time at P1 for 25 and 45 deg, the three schemes (the
+                     paper's Fig. 7): R solid, the horizontal ux dashed;
+  fig8_r_angle.png   R at P1 and at P2 against the slope angle, the three schemes (Fig. 8);
+  fig6_velocity.png  |v| of the 45 deg slope at three times, no rocks and huge rocks (Fig. 6);
+  geometry.png       the drawing of the 45 deg case with small rocks: slope, walls, rocks, probes.
+Prints the table. Missing cases are listed and left out of the figures. Errors print one line
+and exit 1. numpy, matplotlib and h5py only.
+"""
+import argparse
+import csv
+import glob
+import os
+import sys
+
+import numpy as np
+
+SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
+COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
+
+
+def fail(msg):
+    print(f"study_figures.py: error: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def read_probes(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head = rows[0]
+    data = np.array([[float(v) for v in r] for r in rows[1:] if len(r) == len(head)])
+    return {h: data[:, k] for k, h in enumerate(head)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("cases")
+    ap.add_argument("sweep")
+    ap.add_argument("--time", type=float, default=5.0)
+    ap.add_argument("--outdir")
+    args = ap.parse_args()
+    out = args.outdir or args.sweep
+    os.makedirs(out, exist_ok=True)
+    meta_path = os.path.join(args.cases, "study_cases.csv")
+    if not os.path.exists(meta_path):
+        fail(f"{meta_path}: missing (write the cases with tools/study_cases.py)")
+    meta = list(csv.DictReader(open(meta_path)))
+    probes, missing = {}, []
+    for m in meta:
+        p = os.path.join(args.sweep, m["case"], "probes.csv")
+        if os.path.exists(p):
+            probes[m["case"]] = read_probes(p)
+        else:
+            missing.append(m["case"])
+    if not probes:
+        fail(f"{args.sweep}: no case has a probes.csv yet")
+    t_end = min(args.time, min(p["time"][-1] for p in probes.values()))
+    if t_end < args.time - 1e-9:
+        print(f"study_figures.py: the cases reach only t = {t_end:g} s; results are at that time")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = ["case,scheme,angle_deg,rocks,blending_ratio,time_s,P1_ux,P1_uy,P1_R,P2_ux,P2_uy,P2_R,finished"]
+    table = {}
+    for m in meta:
+        c = m["case"]
+        if c not in probes:
+            continue
+        p = probes[c]
+        k = int(np.argmin(np.abs(p["time"] - t_end)))
+        vals = [p[f"{q}.{v}"][k] for q in ("P1", "P2") for v in ("ux", "uy", "R")]
+        done = os.path.exists(os.path.join(args.sweep, c, "sweep.done"))
+        table[c] = (m["scheme"], float(m["angle_deg"]), vals)
+        rows.append("%s,%s,%s,%s,%s,%.4g,%s,%d" % (c, m["scheme"], m["angle_deg"], m["rocks"], m["blending_ratio"],
+                                                   p["time"][k], ",".join("%.6g" % v for v in vals), done))
+    with open(os.path.join(out, "study_results.csv"), "w") as f:
+        f.write("\n".join(rows) + "\n")
+    print("%-7s %-3s %6s %10s %10s %10s %10s" % ("case", "", "angle", "P1 ux", "P1 R", "P2 uy", "P2 R"))
+    for c, (s, a, v) in sorted(table.items(), key=lambda kv: (kv[1][0], kv[1][1])):
+        print("%-7s %-3s %6g %10.4g %10.4g %10.4g %10.4g" % (c, s, a, v[0], v[2], v[4], v[5]))
+    if missing:
+        print("missing cases: " + ", ".join(missing))
+
+    # Fig. 7: P1 against time, 25 and 45 deg.
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, angle in zip(axes, (25.0, 45.0)):
+        for c, (s, a, _) in table.items():
+            if abs(a - angle) > 1e-9:
+                continue
+            p = probes[c]
+            ax.plot(p["time"], p["P1.R"], "-", c=COLOUR[s], label=f"{SCHEME_NAME[s]}: R")
+            ax.plot(p["time"], np.abs(p["P1.ux"]), "--", c=COLOUR[s], lw=0.9, label=f"{SCHEME_NAME[s]}: |ux|")
+        ax.set_title(f"P1 (slope top), {angle:g} deg")
+        ax.set_xlabel("t (s)")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("displacement (m)")
+    axes[1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig7_p1_time.png"), dpi=110)
+    plt.close(fig)
+
+    # Fig. 8: R against angle at P1 and P2.
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, q, idx in ((axes[0], "P1 (slope top)", 2), (axes[1], "P2 (slope toe)", 5)):
+        for s in ("N", "S", "H"):
+            pts = sorted((a, v[idx]) for c, (ss, a, v) in table.items() if ss == s)
+            if pts:
+                ax.plot([x for x, _ in pts], [y for _, y in pts], "o-", c=COLOUR[s], label=SCHEME_NAME[s])
+        ax.set_title(f"R at {q}, t = {t_end:g} s")
+        ax.set_xlabel("slope angle (deg)")
+        ax.set_ylabel("R (m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig8_r_angle.png"), dpi=110)
+    plt.close(fig)
+
+    import h5py
+
+    # Fig. 6: |v| of the 45 deg slope, no rocks and huge rocks.
+    panels = [c for c in ("N45", "H45") if c in probes]
+    if panels:
+        times = [t_end / 5, t_end / 2, t_end]
+        fig, axes = plt.subplots(len(panels), 3, figsize=(15, 3.2 * len(panels)), squeeze=False)
+        for r, c in enumerate(panels):
+            snaps = sorted(glob.glob(os.path.join(args.sweep, c, "parts", "part_*.h5")))
+            stimes = []
+            for sp in snaps:
+                with h5py.File(sp) as h:
+                    stimes.append(h.attrs["time"])
+            for col, t in enumerate(times):
+                ax = axes[r][col]
+                if not snaps:
+                    continue
+                k = int(np.argmin(np.abs(np.array(stimes) - t)))
+                with h5py.File(snaps[k]) as h:
+                    x, v = h["soil/pos"][()], h["soil/vel"][()]
+                    sc = ax.scatter(x[:, 0], x[:, 1], c=np.linalg.norm(v, axis=1), s=1, cmap="jet", vmin=0,
+                                    vmax=max(0.5, float(np.percentile(np.linalg.norm(v, axis=1), 99.5))), lw=0)
+                    if "rock" in h:
+                        xr = h["rock/pos"][()]
+                        ax.scatter(xr[:, 0], xr[:, 1], c="0.25", s=1, lw=0)
+                    ax.set_title(f"{c}: t = {stimes[k]:g} s")
+                ax.set_aspect("equal")
+                fig.colorbar(sc, ax=ax, shrink=0.8, label="|v| (m/s)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fig6_velocity.png"), dpi=100)
+        plt.close(fig)
+
+    # The drawing of the geometry (S45, else any case).
+    c = "S45" if os.path.exists(os.path.join(args.sweep, "S45", "case.h5")) else next(iter(probes))
+    with h5py.File(os.path.join(args.sweep, c, "case.h5")) as h:
+        x, mat, body = h["particles/pos"][()], h["particles/mat"][()], h["particles/body"][()]
+        names = h["particles"].attrs["materials"]
+        names = names.decode() if isinstance(names, bytes) else names
+        names = names.split(",")
+    fig, ax = plt.subplots(figsize=(13, 4.5))
+    for m, colour in ((names.index("soil"), "#c8b48c"),):
+        sel = mat == m
+        ax.scatter(x[sel, 0], x[sel, 1], s=0.5, c=colour, lw=0)
+    sel = body >= 0
+    ax.scatter(x[sel, 0], x[sel, 1], s=0.5, c="0.2", lw=0, label="rocks")
+    for w, colour in (("base", "C3"), ("roller", "C0")):
+        if w in names:
+            s = mat == names.index(w)
+            ax.scatter(x[s, 0], x[s, 1], s=0.5, c=colour, lw=0, label=f"{w} wall")
+    p = probes[c]
+    for q, mk in (("P1", "^"), ("P2", "v")):
+        ax.plot(p[f"{q}.x"][0], p[f"{q}.y"][0], mk, c="m", ms=8, label=q)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"case {c}: soil, rocks, walls and probes at t = 0")
+    ax.legend(fontsize=8, markerscale=4, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "geometry.png"), dpi=120)
+    plt.close(fig)
+    print(f"wrote {out}/study_results.csv, fig6_velocity.png, fig7_p1_time.png, fig8_r_angle.png, geometry.png")
+
+
+if __name__ == "__main__":
+    main()
