@@ -16,7 +16,7 @@ The case (SI units, 2D plane strain, y up):
     kinetic friction 0.65, restitution 0.5, on a regular square grid inside the slope body at
     a clearance of one rock size from the surface, the back wall and the base. The grid pitch
     is chosen so that the rocks cover 15.6 % of the slope body's area (the blending ratio of
-    the study), to 0.2 percentage points;
+    the study) as closely as the lattice allows (study_cases.csv gives the ratio reached);
   - probes (sampled every 0.01 s): P1 on the slope top 0.5 m behind the crest edge, 0.5 m
     deep (horizontal displacement); P2 at the toe, 1 m inside the slope, 0.25 m above the base
     (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil.
@@ -63,31 +63,27 @@ def inside_clear(x, y, a, H, theta_deg):
 
 
 def rock_grid(a, H, theta_deg, dp):
-    """Rock centres on a square grid whose pitch gives the blending ratio; positions on the
-    lattice (edges on multiples of dp). Returns (centres, ratio, pitch)."""
+    """Rock centres on a square grid whose pitch gives the blending ratio; each rock is put on
+    the lattice (its edges on multiples of dp), so a pitch that is not a multiple of dp makes
+    spacings that alternate by dp. Pitches from 0.85 to 1.15 times the ideal a / sqrt(ratio) are
+    tried; the one whose rocks cover the slope body closest to the ratio wins. Returns
+    (centres, ratio, pitch)."""
     area = 0.5 * (CREST + CREST + H / math.tan(math.radians(theta_deg))) * H
-    best = None
+    x_toe = CREST + H / math.tan(math.radians(theta_deg))
     p0 = a / math.sqrt(RATIO)
-    k = 0
-    # Pitches in steps of dp around the ideal one; the grid starts one pitch from the corner.
-    while True:
-        p = round(p0 / dp) * dp + (k // 2 + 1) * dp * (1 if k % 2 else -1) if k else round(p0 / dp) * dp
-        k += 1
-        if p < a + dp or k > 400:
-            break
+    best = None
+    for k in range(121):
+        p = p0 * (0.85 + 0.3 * k / 120)
         centres = []
-        ny, nx = int(H / p) + 1, int((CREST + H / math.tan(math.radians(theta_deg))) / p) + 1
-        for j in range(ny):
-            for i in range(nx):
-                x = round((a + a / 2 + i * p) / dp) * dp
-                y = round((a + a / 2 + j * p) / dp) * dp
+        for j in range(int(H / p) + 1):
+            for i in range(int(x_toe / p) + 1):
+                x = round((1.5 * a + i * p) / dp) * dp
+                y = round((1.5 * a + j * p) / dp) * dp
                 if inside_clear(x, y, a, H, theta_deg):
                     centres.append((x, y))
         r = len(centres) * a * a / area
         if best is None or abs(r - RATIO) < abs(best[1] - RATIO):
             best = (centres, r, p)
-        if abs(r - RATIO) < 0.002:
-            break
     return best
 
 
@@ -178,9 +174,9 @@ def main():
             name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout, args.every)
             with open(os.path.join(args.outdir, name + ".xml"), "w") as f:
                 f.write(xml)
-            rows.append("%s,%s,%s,%s,%d,%.4f,%s" % (name, s, fmt(t), fmt(args.height), n, ratio, fmt(pitch)))
-            print("%-7s %3d rocks, blending ratio %5.2f %%%s" % (name, n, 100 * ratio,
-                                                                   ", pitch %s m" % fmt(pitch) if n else ""))
+            rows.append("%s,%s,%s,%s,%d,%.4f,%.4f" % (name, s, fmt(t), fmt(args.height), n, ratio, pitch))
+            print("%-7s %4d rocks, blending ratio %5.2f %%%s" % (name, n, 100 * ratio,
+                                                                    ", pitch %.3f m" % pitch if n else ""))
     with open(os.path.join(args.outdir, "study_cases.csv"), "w") as f:
         f.write("\n".join(rows) + "\n")
     print("wrote %d cases to %s" % (len(rows) - 1, args.outdir))
