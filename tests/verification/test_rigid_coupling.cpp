@@ -71,7 +71,7 @@ const char* kStudySoil =
 // A rock thrown with a spin, far from a small soil patch (which the run needs): x = x0 + V0 t +
 // g t^2/2, theta = omega t at every snapshot, exact to round-off because the drift-kick-drift
 // update is exact for a constant force (a first-order update x += dt V^{n+1}, as DualSPHysics',
-// is off by g t dt / 2: 2.7e-4 m here).
+// is off by g t dt / 2: 5.9e-4 m here, with dt = 0.15 ms).
 TEST(RigidCoupling, FreeFlight2DIsExact) {
   const std::string xml = case_2d(
       "flight", R"(dp="0.05" hdp="1.5" cfl="0.2")",
