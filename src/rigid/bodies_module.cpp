@@ -166,6 +166,8 @@ void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
     for (auto& L : mid) L = RigidLoads<D>{};
     dem_.evaluate(body_, h, mid);
     contact_ = mid;
+    if (keep)
+      for (const auto& c : dem_.contacts) max_depth_ = std::max(max_depth_, c.overlap / c.length);
     for (std::size_t b = 0; b < nb; ++b) {
       rigid::rigid_correct(body_[b], sub[b], total_load(b, gravity_), h);
       mean[b].force += (h / T) * mid[b].force;
@@ -470,7 +472,8 @@ template <int D>
 void BodiesModule<D>::log_summary(std::ostream& os) const {
   if (!dem_on_) return;
   os << "DEM contacts: " << steps_with_contacts_ << " steps with a possible contact, " << substeps_
-     << " sub-steps (at most " << max_substeps_ << " in a step, shortest " << sub_dt_min_ << " s)\n";
+     << " sub-steps (at most " << max_substeps_ << " in a step, shortest " << sub_dt_min_ << " s)\n"
+     << "DEM contacts: deepest mean overlap " << max_depth_ << " m\n";
 }
 
 template class BodiesModule<2>;

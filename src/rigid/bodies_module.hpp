@@ -72,6 +72,7 @@ class BodiesModule final : public Module<D> {
   std::vector<rigid::RigidLoads<D>> contact_mean_;  // mean over the last corrector (impulse / dt)
   long steps_with_contacts_ = 0, substeps_ = 0, max_substeps_ = 0;
   double sub_dt_min_ = 0;
+  double max_depth_ = 0;   // the deepest mean contact overlap (A / L) of the run
   std::vector<Vec<D>> x0_;                  // centres at t = 0, for the displacement output
   Vec<D> gravity_ = Vec<D>::Zero();
   std::vector<Vec<D>>* offset_ = nullptr;   // solids: body-frame offset from the centre

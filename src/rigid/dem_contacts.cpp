@@ -212,12 +212,18 @@ template <int D>
 void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std::vector<RigidLoads<D>>& loads) {
   pending_.clear();
   std::vector<Mat<D>> R(B.size());
-  for (std::size_t a = 0; a < B.size(); ++a) R[a] = rotation_matrix(B[a].orientation);
+  std::vector<double> r2(B.size());
+  for (std::size_t a = 0; a < B.size(); ++a) {
+    R[a] = rotation_matrix(B[a].orientation);
+    r2[a] = bodies_[a].radius * bodies_[a].radius;
+  }
   for (std::size_t a = 0; a < wall_candidates_.size(); ++a) {
     const Mat<D> Rt = R[a].transpose();
     for (int k : wall_candidates_[a]) {
       const WallPoint& w = walls_[k];
-      const double d = shape_distance<D>(bodies_[a].shape, Vec<D>(Rt * (w.p - B[a].x)));
+      const Vec<D> rel = w.p - B[a].x;
+      if (rel.squaredNorm() >= r2[a]) continue;  // outside the bounding circle: no contact
+      const double d = shape_distance<D>(bodies_[a].shape, Vec<D>(Rt * rel));
       if (d >= 0) continue;
       Pending& p = pending_for(static_cast<int>(a), -1 - w.material, w.n);
       const double wd = -d * w.patch;
@@ -235,6 +241,7 @@ void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std:
       for (std::size_t k = 0; k < F.samples.size(); ++k) {
         const Vec<D> p = B[from].x + R[from] * F.samples[k];
         const Vec<D> q = R[into].transpose() * (p - B[into].x);
+        if (q.squaredNorm() >= r2[into]) continue;  // outside the bounding circle: no contact
         const double d = shape_distance<D>(bodies_[into].shape, q);
         if (d >= 0) continue;
         const Vec<D> n = sign * (R[into] * shape_normal<D>(bodies_[into].shape, q));

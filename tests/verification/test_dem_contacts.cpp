@@ -284,3 +284,47 @@ TEST(DemContacts, RocksThrownIntoACornerNeverGainEnergy) {
     EXPECT_GT(ymin, 0.0);    // above the floor's face
   }
 }
+
+// A hard case (issue "Reliable", item 6): a disc dropped at 10 m/s onto a pile of three stiff
+// rocks (E 50 GPa) on the floor, 0.6 s (the impact at 0.04 s, the rebounds, the pile at rest).
+// The run must end (no NaN, no rock out of the domain),
+// the total mechanical energy of the rocks never rise above its start, and no contact go
+// deeper than 5 % dp (the deepest mean overlap A / L of any contact over the run, run.log).
+TEST(DemContacts, RockDroppedAt10MetresPerSecondOntoAPile) {
+  test::ScratchDir dir;
+  const std::string xml = dem_case("0 -9.81", "restitution=\"0.5\" friction=\"0.65\"",
+                                   R"(    <box material="floor" min="-0.5 0" max="-0.38 1.2"/>
+    <box material="floor" min="2.5 0" max="2.62 1.2"/>
+    <box material="granite" min="0.8 0" max="1.0 0.2"/>
+    <box material="granite" min="1.0 0" max="1.2 0.2"/>
+    <box material="granite" min="0.9 0.2" max="1.1 0.4"/>
+    <circle material="granite" center="1.02 0.62" radius="0.1" vel="0 -10" omega="3"/>
+)",
+                                   0.6, 0.001);
+  test::gencase_and_run(xml, dir.str());
+  const LoadedCase lc = read_case(dir.str());
+  const auto tr = tracks(dir.str());
+  ASSERT_EQ(tr.size(), 4u);
+  auto energy = [&](std::size_t k) {
+    double e = 0;
+    for (std::size_t b = 0; b < tr.size(); ++b) {
+      const double M = lc.parts.bodies[b].mass, I = lc.parts.bodies[b].inertia(2, 2);
+      const Track& T = tr[b];
+      e += 0.5 * M * (T.vx[k] * T.vx[k] + T.vy[k] * T.vy[k]) + 0.5 * I * T.omega[k] * T.omega[k] + M * kG * T.y[k];
+    }
+    return e;
+  };
+  double emax = energy(0);
+  for (std::size_t k = 0; k < tr[0].t.size(); ++k) emax = std::max(emax, energy(k));
+  std::ifstream log(dir.str() + "/run.log");
+  std::string line;
+  double depth = -1;
+  while (std::getline(log, line))
+    if (line.rfind("DEM contacts: deepest mean overlap ", 0) == 0) depth = std::stod(line.substr(35));
+  std::printf("[dropped at 10 m/s] energy %.1f J/m at start, at most %+.4f %% above, %.1f at the end; deepest "
+              "contact %.3e m = %.2f %% dp\n",
+              energy(0), 100 * (emax / energy(0) - 1), energy(tr[0].t.size() - 1), depth, 100 * depth / kDp);
+  EXPECT_LT(emax, energy(0) * 1.001);
+  EXPECT_GT(depth, 0);
+  EXPECT_LT(depth, 0.05 * kDp);
+}
