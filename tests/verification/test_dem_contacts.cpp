@@ -53,6 +53,17 @@ std::vector<Track> tracks(const std::string& out) {
   return tr;
 }
 
+// Kinetic + potential energy of all the rocks at sample k (J/m).
+double total_energy(const LoadedCase& lc, const std::vector<Track>& tr, std::size_t k) {
+  double e = 0;
+  for (std::size_t b = 0; b < tr.size(); ++b) {
+    const double M = lc.parts.bodies[b].mass, I = lc.parts.bodies[b].inertia(2, 2);
+    const Track& T = tr[b];
+    e += 0.5 * M * (T.vx[k] * T.vx[k] + T.vy[k] * T.vy[k]) + 0.5 * I * T.omega[k] * T.omega[k] + M * kG * T.y[k];
+  }
+  return e;
+}
+
 // A floor (wall, 3 layers, top at y = 0) from x = -0.5 to 3, the rocks given, and the idle
 // water tank at x = 5.
 std::string dem_case(const std::string& gravity, const std::string& rock_attrs, const std::string& rocks,
@@ -259,15 +270,7 @@ TEST(DemContacts, RocksThrownIntoACornerNeverGainEnergy) {
   ASSERT_EQ(tr.size(), 2u);
   ASSERT_EQ(tr[0].t.size(), tr[1].t.size());
   // The two rocks may also hit each other: the energy that must not grow is their sum.
-  auto energy = [&](std::size_t k) {
-    double e = 0;
-    for (std::size_t b = 0; b < 2; ++b) {
-      const double M = lc.parts.bodies[b].mass, I = lc.parts.bodies[b].inertia(2, 2);
-      const Track& T = tr[b];
-      e += 0.5 * M * (T.vx[k] * T.vx[k] + T.vy[k] * T.vy[k]) + 0.5 * I * T.omega[k] * T.omega[k] + M * kG * T.y[k];
-    }
-    return e;
-  };
+  auto energy = [&](std::size_t k) { return total_energy(lc, tr, k); };
   const double e0 = energy(0);
   double emax = e0;
   for (std::size_t k = 0; k < tr[0].t.size(); ++k) emax = std::max(emax, energy(k));
@@ -305,15 +308,7 @@ TEST(DemContacts, RockDroppedAt10MetresPerSecondOntoAPile) {
   const LoadedCase lc = read_case(dir.str());
   const auto tr = tracks(dir.str());
   ASSERT_EQ(tr.size(), 4u);
-  auto energy = [&](std::size_t k) {
-    double e = 0;
-    for (std::size_t b = 0; b < tr.size(); ++b) {
-      const double M = lc.parts.bodies[b].mass, I = lc.parts.bodies[b].inertia(2, 2);
-      const Track& T = tr[b];
-      e += 0.5 * M * (T.vx[k] * T.vx[k] + T.vy[k] * T.vy[k]) + 0.5 * I * T.omega[k] * T.omega[k] + M * kG * T.y[k];
-    }
-    return e;
-  };
+  auto energy = [&](std::size_t k) { return total_energy(lc, tr, k); };
   double emax = energy(0);
   for (std::size_t k = 0; k < tr[0].t.size(); ++k) emax = std::max(emax, energy(k));
   std::ifstream log(dir.str() + "/run.log");
