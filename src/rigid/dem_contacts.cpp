@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "rigid/contact_law.hpp"
 
@@ -198,8 +199,10 @@ bool DemContacts<D>::find_candidates(const std::vector<RigidBody<D>>& B, double 
 
 template <int D>
 typename DemContacts<D>::Pending& DemContacts<D>::pending_for(int a, int b, const Vec<D>& n) {
-  for (auto& p : pending_)
-    if (p.c.a == a && p.c.b == b && (b >= 0 || p.c.ref_normal.dot(n) > std::sqrt(0.5))) return p;
+  // The points come body by body (walls) and pair by pair, so the contact a point belongs to
+  // is among the last ones made: search backwards while they are this body's (this pair's).
+  for (auto it = pending_.rbegin(); it != pending_.rend() && it->c.a == a && (b < 0 || it->c.b == b); ++it)
+    if (it->c.b == b && (b >= 0 || it->c.ref_normal.dot(n) > std::sqrt(0.5))) return *it;
   Pending p;
   p.c.a = a;
   p.c.b = b;
@@ -256,16 +259,23 @@ void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std:
     probe(a, b, 1.0);
     probe(b, a, -1.0);
   }
+  // The contacts of the previous evaluation by (a, b), to carry their tangential springs.
+  std::unordered_multimap<long long, std::size_t> previous;
+  auto key = [](int a, int b) { return (static_cast<long long>(a) << 32) ^ static_cast<long long>(static_cast<unsigned>(b)); };
+  for (std::size_t k = 0; k < contacts.size(); ++k) previous.emplace(key(contacts[k].a, contacts[k].b), k);
   std::vector<Contact> next;
   for (Pending& p : pending_) {
     if (!(p.sw > 0)) continue;
     bool known = false;
-    for (const Contact& old : contacts)
-      if (old.a == p.c.a && old.b == p.c.b && (p.c.b >= 0 || old.ref_normal.dot(p.c.ref_normal) > std::sqrt(0.5))) {
+    const auto range = previous.equal_range(key(p.c.a, p.c.b));
+    for (auto it = range.first; it != range.second; ++it) {
+      const Contact& old = contacts[it->second];
+      if (p.c.b >= 0 || old.ref_normal.dot(p.c.ref_normal) > std::sqrt(0.5)) {
         p.c.xi = old.xi;
         known = true;
         break;
       }
+    }
     finish_contact(p, known, B, h, loads);
     next.push_back(p.c);
   }
