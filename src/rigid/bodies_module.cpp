@@ -162,13 +162,15 @@ void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
   std::vector<RigidBody<D>> sub(nb);
   std::vector<RigidLoads<D>> mid(nb), mean(nb);
   for (long k = 0; k < n; ++k) {
-    for (std::size_t b = 0; b < nb; ++b) rigid::rigid_predict(body_[b], sub[b], total_load(b, gravity_), h);
+    for (std::size_t b = 0; b < nb; ++b)
+      if (dem_.involved(b)) rigid::rigid_predict(body_[b], sub[b], total_load(b, gravity_), h);
     for (auto& L : mid) L = RigidLoads<D>{};
     dem_.evaluate(body_, h, mid);
     contact_ = mid;
     if (keep)
       for (const auto& c : dem_.contacts) max_depth_ = std::max(max_depth_, c.overlap / c.length);
     for (std::size_t b = 0; b < nb; ++b) {
+      if (!dem_.involved(b)) continue;
       rigid::rigid_correct(body_[b], sub[b], total_load(b, gravity_), h);
       mean[b].force += (h / T) * mid[b].force;
       mean[b].torque += (h / T) * mid[b].torque;
@@ -241,9 +243,15 @@ void BodiesModule<D>::predict(Simulation<D>& sim, double dt) {
     for (std::size_t b = 0; b < body_.size(); ++b)
       rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
   } else {
-    // The half-step state by sub-steps over dt/2; the contact histories and loads of the
-    // step start are kept for the corrector, which starts again from there.
+    // The half-step state by sub-steps over dt/2 for the bodies that may touch something, by
+    // one plain step for the others; the contact histories and loads of the step start are
+    // kept for the corrector, which starts again from there.
     start_ = body_;
+    for (std::size_t b = 0; b < body_.size(); ++b)
+      if (!dem_.involved(b)) {
+        contact_[b] = RigidLoads<D>{};  // touches nothing this step
+        rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
+      }
     const auto histories = dem_.contacts;
     const auto loads = contact_;
     integrate_with_contacts(0.5 * dt, false);
@@ -259,7 +267,12 @@ void BodiesModule<D>::correct(Simulation<D>& sim, double dt) {
     for (std::size_t b = 0; b < body_.size(); ++b)
       rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
   } else {
-    body_ = start_;
+    for (std::size_t b = 0; b < body_.size(); ++b) {
+      if (dem_.involved(b))
+        body_[b] = start_[b];
+      else
+        rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
+    }
     integrate_with_contacts(dt, true);
   }
   check_bodies(sim);

@@ -152,8 +152,9 @@ bool DemContacts<D>::find_candidates(const std::vector<RigidBody<D>>& B, double 
       if constexpr (D == 2) return std::abs(B[a].omega);
       else return B[a].omega.norm();
     }();
-    // Room for the step's motion (twice the current speed's worth) and a spacing.
-    reach[a] = bodies_[a].radius + 2 * dt * (B[a].v.norm() + w * bodies_[a].radius) + dp_;
+    // Room for the step's motion (twice the current speed's worth) and a twentieth of a spacing
+    // (a whole spacing made every rock of a close grid a candidate, and every step sub-stepped).
+    reach[a] = bodies_[a].radius + 2 * dt * (B[a].v.norm() + w * bodies_[a].radius) + 0.05 * dp_;
   }
   auto consider = [&](double K, double m, double e) {
     max_substep_ = std::min(max_substep_, contact_time(K, m, damping_ratio(e)) / 30);
@@ -192,9 +193,17 @@ bool DemContacts<D>::find_candidates(const std::vector<RigidBody<D>>& B, double 
       consider(Es * std::min(A.half_perimeter, Bb.half_perimeter) / std::min(A.size, Bb.size),
                A.mass * Bb.mass / (A.mass + Bb.mass), 0.5 * (A.restitution + Bb.restitution));
     }
-  bool any = !pair_candidates_.empty();
-  for (const auto& w : wall_candidates_) any = any || !w.empty();
-  return any || !contacts.empty();
+  involved_.assign(nb, 0);
+  for (const auto& [a, b] : pair_candidates_) involved_[a] = involved_[b] = 1;
+  for (std::size_t a = 0; a < nb; ++a)
+    if (!wall_candidates_[a].empty()) involved_[a] = 1;
+  for (const auto& c : contacts) {
+    involved_[c.a] = 1;
+    if (c.b >= 0) involved_[c.b] = 1;
+  }
+  bool any = false;
+  for (char f : involved_) any = any || f;
+  return any;
 }
 
 template <int D>
@@ -256,6 +265,9 @@ void DemContacts<D>::evaluate(const std::vector<RigidBody<D>>& B, double h, std:
         pe.swp += wd * p;
       }
     };
+    // Bounding circles apart: no sample of one can be inside the other.
+    if ((B[a].x - B[b].x).squaredNorm() >= (bodies_[a].radius + bodies_[b].radius) * (bodies_[a].radius + bodies_[b].radius))
+      continue;
     probe(a, b, 1.0);
     probe(b, a, -1.0);
   }

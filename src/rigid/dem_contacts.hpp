@@ -69,6 +69,8 @@ class DemContacts {
   // returns whether there is any. Sub-steps must then be no longer than max_substep().
   bool find_candidates(const std::vector<RigidBody<D>>& B, double dt);
   double max_substep() const { return max_substep_; }
+  // Whether body b is in a candidate pair or near a wall this step (only those need sub-steps).
+  bool involved(std::size_t b) const { return involved_[b] != 0; }
 
   // The contact loads on every body (added to `loads`) for the states B, stepping each
   // contact's tangential spring by h. Contacts that have separated are dropped.
@@ -96,6 +98,7 @@ class DemContacts {
   std::vector<std::vector<int>> wall_candidates_;   // per body
   std::vector<std::pair<int, int>> pair_candidates_;
   double max_substep_ = 0;
+  std::vector<char> involved_;
   std::vector<Pending> pending_;
 };
 
