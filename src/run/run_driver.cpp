@@ -266,9 +266,9 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
   if (ex.vtk) vtk = std::make_unique<VtkSeries>(out, "");
   auto snapshot = [&]() {
     const double t0 = omp_get_wtime();
-    entries.push_back(write_snapshot(sim, out, static_cast<int>(entries.size())));
-    write_parts_xmf(out, entries, solids);
-    if (vtk) vtk->add(out + "/" + entries.back().file);
+    // The series first: a kill right after the snapshot is renamed into place must not find
+    // rows up to its time still in a buffer (resume keeps the rows up to the snapshot, so a
+    // lost row would be missing for good; found by resume_check.py).
     if (pcsv.is_open()) {
       pcsv.flush();
       if (!pcsv) throw RunError(out + "/probes.csv: write failed (disk full?)");
@@ -277,6 +277,9 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       sr.os.flush();
       if (!sr.os) throw RunError(sr.path + ": write failed (disk full?)");
     }
+    entries.push_back(write_snapshot(sim, out, static_cast<int>(entries.size())));
+    write_parts_xmf(out, entries, solids);
+    if (vtk) vtk->add(out + "/" + entries.back().file);
     log << "snapshot " << entries.back().index << ": t = " << sim.time << " s, step " << sim.step
         << ", particles " << sim.num_particles() << ", removed " << sim.removed << "\n";
     log.flush();
