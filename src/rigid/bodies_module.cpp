@@ -146,9 +146,9 @@ void BodiesModule<D>::setup_contacts(const Simulation<D>& sim) {
 }
 
 template <int D>
-RigidLoads<D> BodiesModule<D>::total_load(std::size_t b, const Vec<D>& gravity) const {
+RigidLoads<D> BodiesModule<D>::total_load(std::size_t b) const {
   RigidLoads<D> L = load_[b];
-  L.force += body_[b].mass * gravity + contact_[b].force;
+  L.force += body_[b].mass * gravity_ + contact_[b].force;
   L.torque += contact_[b].torque;
   return L;
 }
@@ -163,7 +163,7 @@ void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
   std::vector<RigidLoads<D>> mid(nb), mean(nb);
   for (long k = 0; k < n; ++k) {
     for (std::size_t b = 0; b < nb; ++b)
-      if (dem_.involved(b)) rigid::rigid_predict(body_[b], sub[b], total_load(b, gravity_), h);
+      if (dem_.involved(b)) rigid::rigid_predict(body_[b], sub[b], total_load(b), h);
     for (auto& L : mid) L = RigidLoads<D>{};
     dem_.evaluate(body_, h, mid);
     contact_ = mid;
@@ -171,7 +171,7 @@ void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
       for (const auto& c : dem_.contacts) max_depth_ = std::max(max_depth_, c.overlap / c.length);
     for (std::size_t b = 0; b < nb; ++b) {
       if (!dem_.involved(b)) continue;
-      rigid::rigid_correct(body_[b], sub[b], total_load(b, gravity_), h);
+      rigid::rigid_correct(body_[b], sub[b], total_load(b), h);
       mean[b].force += (h / T) * mid[b].force;
       mean[b].torque += (h / T) * mid[b].torque;
     }
@@ -193,7 +193,7 @@ void BodiesModule<D>::place_particles(Simulation<D>& sim) {
   std::vector<rigid::Angular<D>> alpha(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     R[b] = rigid::rotation_matrix(body_[b].orientation);
-    const RigidLoads<D> L = total_load(b, gravity_);
+    const RigidLoads<D> L = total_load(b);
     acc[b] = L.force / body_[b].mass;
     alpha[b] = angular_acc(body_[b], L.torque);
   }
@@ -241,7 +241,7 @@ void BodiesModule<D>::predict(Simulation<D>& sim, double dt) {
     for (auto& L : contact_) L = RigidLoads<D>{};
     for (auto& L : contact_mean_) L = RigidLoads<D>{};
     for (std::size_t b = 0; b < body_.size(); ++b)
-      rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
+      rigid::rigid_predict(body_[b], start_[b], total_load(b), dt);
   } else {
     // The half-step state by sub-steps over dt/2 for the bodies that may touch something, by
     // one plain step for the others; the contact histories and loads of the step start are
@@ -250,7 +250,7 @@ void BodiesModule<D>::predict(Simulation<D>& sim, double dt) {
     for (std::size_t b = 0; b < body_.size(); ++b)
       if (!dem_.involved(b)) {
         contact_[b] = RigidLoads<D>{};  // touches nothing this step
-        rigid::rigid_predict(body_[b], start_[b], total_load(b, sim.gravity), dt);
+        rigid::rigid_predict(body_[b], start_[b], total_load(b), dt);
       }
     const auto histories = dem_.contacts;
     const auto loads = contact_;
@@ -265,13 +265,13 @@ template <int D>
 void BodiesModule<D>::correct(Simulation<D>& sim, double dt) {
   if (!substep_) {
     for (std::size_t b = 0; b < body_.size(); ++b)
-      rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
+      rigid::rigid_correct(body_[b], start_[b], total_load(b), dt);
   } else {
     for (std::size_t b = 0; b < body_.size(); ++b) {
       if (dem_.involved(b))
         body_[b] = start_[b];
       else
-        rigid::rigid_correct(body_[b], start_[b], total_load(b, sim.gravity), dt);
+        rigid::rigid_correct(body_[b], start_[b], total_load(b), dt);
     }
     integrate_with_contacts(dt, true);
   }
@@ -288,13 +288,13 @@ void BodiesModule<D>::check_bodies(const Simulation<D>& sim) const {
       finite = finite && std::isfinite(B.orientation) && std::isfinite(B.omega);
     else
       finite = finite && B.orientation.coeffs().allFinite() && B.omega.allFinite();
+    const bool outside = (B.x.array() < sim.lo.array()).any() || (B.x.array() > sim.hi.array()).any();
+    if (finite && !outside) continue;  // the message is built only for a failure (every step, every body)
     std::ostringstream os;
     os << "t=" << sim.time << " s, step " << sim.step << ": rigid body '" << def_[b].name << "' ";
     if (!finite) throw RunError(os.str() + "has a non-finite state (NaN/Inf): the run blew up");
-    if ((B.x.array() < sim.lo.array()).any() || (B.x.array() > sim.hi.array()).any()) {
-      os << "left the domain (centre at [" << B.x.transpose() << "] m)";
-      throw RunError(os.str());
-    }
+    os << "left the domain (centre at [" << B.x.transpose() << "] m)";
+    throw RunError(os.str());
   }
 }
 

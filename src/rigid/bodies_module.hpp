@@ -56,7 +56,7 @@ class BodiesModule final : public Module<D> {
   // Moves every body particle to where its body is; records the largest move for the grid.
   void place_particles(Simulation<D>& sim);
   // The loads that step body b: the continuum's plus gravity.
-  rigid::RigidLoads<D> total_load(std::size_t b, const Vec<D>& gravity) const;
+  rigid::RigidLoads<D> total_load(std::size_t b) const;
   void check_bodies(const Simulation<D>& sim) const;
   // Sub-stepped integration over T from the current state (contacts evaluated each sub-step).
   void integrate_with_contacts(double T, bool keep);
