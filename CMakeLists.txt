@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(TALUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slower; see below)" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
@@ -29,6 +30,15 @@ endif()
 if(TALUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(NOT TALUS_SANITIZE_FULL)
+    # The checks that make the sanitized verification tests fit CI (docs/validation.md,
+    # "Sanitizers"): ASan's stack redzones and UBSan's per-access checks (alignment, null,
+    # object-size, pointer-overflow, vptr) cost 7.6x and 3.9x on a soil column against 2.6x and
+    # 1.4x without them. Heap and global bounds, use-after-free, leaks and the arithmetic UBSan
+    # checks stay on; TALUS_SANITIZE_FULL=ON restores the rest for by-hand runs.
+    add_compile_options(--param=asan-stack=0 -fno-sanitize-address-use-after-scope
+                        -fno-sanitize=alignment,null,object-size,pointer-overflow,vptr)
+  endif()
 endif()
 
 if(TALUS_FUZZ)

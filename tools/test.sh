@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs the test suite: release build, every test except the `long` label (unit,
-# verification, validation, bad-input corpus), then the unit tests again under AddressSanitizer
-# and UndefinedBehaviorSanitizer (debug preset), then the case-loader fuzz target for a bounded
+# verification, validation, bad-input corpus), then the unit and verification tests again under
+# AddressSanitizer and UndefinedBehaviorSanitizer (debug preset), then the case-loader fuzz target for a bounded
 # time (fuzz preset: clang 14 with libFuzzer, ASan and UBSan; installed here if missing).
 # Expects tools/setup.sh to have run. FUZZ_SECONDS (default 60) sets the fuzzing time.
 set -euo pipefail
@@ -14,7 +14,7 @@ ctest --preset release
 
 cmake --preset debug >/dev/null
 cmake --build --preset debug -j "$jobs"
-ctest --preset debug -L unit
+ctest --preset debug  # its filter: the unit and verification labels
 
 # Fuzz the XML case loader from the seed corpus (the committed cases and the bad-input corpus):
 # a crash, a hang (> 10 s on one input), a sanitizer report or an error that is not one line
