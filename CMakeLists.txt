@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(TALUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slower; see below)" OFF)
+option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slower)" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
@@ -28,7 +28,8 @@ if(TALUS_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(TALUS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   if(NOT TALUS_SANITIZE_FULL)
     # The checks that make the sanitized verification tests fit CI (docs/validation.md,
