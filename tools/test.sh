@@ -2,7 +2,8 @@
 # Builds and runs the test suite: release build, every test except the `long` label (unit,
 # verification, validation, bad-input corpus), then the unit and verification tests again
 # under AddressSanitizer and UndefinedBehaviorSanitizer (debug preset), then the case-loader
-# fuzz target for a bounded time (fuzz preset: clang 14 with libFuzzer, ASan and UBSan; installed here if missing).
+# fuzz target for a bounded time (fuzz preset: clang 14 with libFuzzer, ASan and UBSan;
+# installed here if missing).
 # Expects tools/setup.sh to have run. FUZZ_SECONDS (default 60) sets the fuzzing time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
