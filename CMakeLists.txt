@@ -12,6 +12,8 @@ endif()
 
 option(TALUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slower)" OFF)
+option(TALUS_SOIL_PAIR_FLOAT
+       "Soil-soil pair terms in single precision (an experiment: docs/performance.md, Precision)" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
@@ -26,6 +28,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TALUS_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(TALUS_SOIL_PAIR_FLOAT)
+  add_compile_definitions(TALUS_SOIL_PAIR_FLOAT=1)
 endif()
 if(TALUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

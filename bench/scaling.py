@@ -12,6 +12,13 @@ particle-step to the smallest case's. The first steps of a dam break are its mos
 (particles still on the lattice), the same at every size.
 
   bench/scaling.py [--dps 0.02,0.01,0.005,0.0025,0.0015] [--particle-steps 4e7] [--repeat 3]
+
+Another case: --case XML with --dt-per-dp, its time step per metre of dp (run.log gives dt).
+The soil (T-Case 1, E = 0.84 MPa: dt = 2.9e-5 s at dp = 2 mm), 10 thousand to 1 million soil
+particles:
+
+  bench/scaling.py --case xml_cases/tcase1_granular_collapse_E084.xml --dt-per-dp 0.0145 \
+      --dps 0.0014,0.00045,0.00014
 """
 import argparse
 import os
@@ -28,13 +35,16 @@ DT_PER_DP = 3.2e-5 / 0.01  # s per m of dp: the dam break's dt at dp = 0.01 m is
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--case", default=os.path.join(ROOT, "xml_cases", "dambreak2d.xml"))
+    ap.add_argument("--dt-per-dp", type=float, default=DT_PER_DP,
+                    help="the case's time step per metre of dp (default: the dam break's)")
     ap.add_argument("--dps", default="0.02,0.01,0.005,0.0025,0.0015")
     ap.add_argument("--particle-steps", type=float, default=4e7)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
     args = ap.parse_args()
-    xml = open(os.path.join(ROOT, "xml_cases", "dambreak2d.xml")).read()
+    xml = open(args.case).read()
     work = tempfile.mkdtemp(prefix="talus_scaling_")
     rows = []
     for dp in args.dps.split(","):
@@ -45,7 +55,7 @@ def main():
         n = int(re.search(r"continuum (\d+), solid (\d+)", subprocess.run(
             [args.talus, "gencase", case, d, "--force"], check=True, capture_output=True, text=True).stdout).group(1))
         steps = max(40, int(args.particle_steps / n))
-        tmax = steps * DT_PER_DP * float(dp)
+        tmax = steps * args.dt_per_dp * float(dp)
         logs = []
         for _ in range(args.repeat):
             subprocess.run([args.talus, "run", d, "--quiet", "--tmax", "%.6g" % tmax, "--threads", str(args.threads)],

@@ -18,10 +18,16 @@ struct Sym3 {
   double mean() const { return trace() / 3.0; }
 };
 
+// A Sym3 in single precision (the soil pair terms' float variant, TALUS_SOIL_PAIR_FLOAT).
+struct Sym3f {
+  std::array<float, 6> c{0, 0, 0, 0, 0, 0};
+};
+
 // Component (a, b) of a Sym3 for a, b < D: used by pair loops that contract stress with a D-vector.
+// kSymIndex[a][b]: where component (a, b) sits in Sym3::c (xx, yy, zz, xy, yz, xz).
+inline constexpr int kSymIndex[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
 inline double sym_at(const Sym3& s, int a, int b) {
-  static constexpr int idx[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
-  return s.c[idx[a][b]];
+  return s.c[kSymIndex[a][b]];
 }
 
 }  // namespace talus

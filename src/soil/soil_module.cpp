@@ -347,6 +347,52 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   const soil::RockBarrier barrier = soil::rock_barrier(sim.dp, h, cp_);
   if (reactions) wall_f_t_.prepare(nt);
 
+#ifdef TALUS_SOIL_PAIR_FLOAT
+  using Real = float;
+  using VecR = Eigen::Matrix<float, D, 1>;
+  using SymR = Sym3f;
+  // Float copies of what the soil-soil pair terms read (once per rate evaluation).
+  xf_.resize(n);
+  vf_.resize(n);
+  rhof_.resize(n);
+  massf_.resize(n);
+  volf_.resize(n);
+  sigf_.resize(n);
+  artf_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    xf_[i] = x[i].template cast<float>();
+    vf_[i] = v[i].template cast<float>();
+    rhof_[i] = static_cast<float>(rho[i]);
+    massf_[i] = static_cast<float>(mass[i]);
+    volf_[i] = static_cast<float>(vol[i]);
+    for (int c = 0; c < 6; ++c) {
+      sigf_[i].c[c] = static_cast<float>(sig[i].c[c]);
+      artf_[i].c[c] = static_cast<float>(art[i].c[c]);
+    }
+  }
+  const VecR* xr = xf_.data();
+  const VecR* vr = vf_.data();
+  const Real* rhor = rhof_.data();
+  const Real* massr = massf_.data();
+  const Real* volr = volf_.data();
+  const SymR* sigr = sigf_.data();
+  const SymR* artr = artf_.data();
+#else
+  using Real = double;
+  using VecR = Vec<D>;
+  using SymR = Sym3;
+  const VecR* xr = x;
+  const VecR* vr = v;
+  const Real* rhor = rho;
+  const Real* massr = mass;
+  const Real* volr = vol;
+  const SymR* sigr = sig;
+  const SymR* artr = art;
+#endif
+  const Real h_r = static_cast<Real>(h), eta2_r = static_cast<Real>(eta2);
+  const Real alpha_cp_r = static_cast<Real>(-alpha * cp_), beta_r = static_cast<Real>(beta);
+
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
       [&](int t) {
@@ -366,47 +412,60 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         double dri = 0, visc_i = Sc[S * i + 1];
         double Li[D * D] = {};
         Sym3 Dfi;
+        // Soil-soil pair terms in the pair type Real (double; float with TALUS_SOIL_PAIR_FLOAT,
+        // from the float copies, docs/performance.md "Precision"); the sums stay double.
+        const VecR xri = xr[i], vri = vr[i];
+        const Real rhori = rhor[i], mri = massr[i], volri = volr[i];
+        const SymR sri = sigr[i], Rri = artr[i];
         for (std::uint32_t k = 0; k < cnt; ++k) {
           const std::uint32_t j = nb[k];
-          const double r2 = nb_r2[k];
-          const double r = std::sqrt(r2);
-          const Vec<D> dx = xi - x[j];
-          const double F = kernel.F(r);
-          const Vec<D> gW = F * dx;
-          const Vec<D> dv = vi - v[j];
-          const double vdx = dv.dot(dx);
-          const double rhoj = rho[j], mj = mass[j];
-          const double mu = h * vdx / (r2 + eta2);
-          const double pi_ij = vdx < 0 ? (-alpha * cp_ * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj) : 0.0;
-          visc_i = std::max(visc_i, std::abs(mu));
-          Sym3 T = add_scaled(si, 1.0, sig[j]);
-          const double inv_rr = 1.0 / (rhoi * rhoj);
-          for (int c = 0; c < 6; ++c) T.c[c] *= inv_rr;
+          const Real r2 = static_cast<Real>(nb_r2[k]);
+          const Real r = std::sqrt(r2);
+          const VecR dx = xri - xr[j];
+          const Real F = static_cast<Real>(kernel.F(r));
+          const VecR gW = F * dx;
+          const VecR dv = vri - vr[j];
+          const Real vdx = dv.dot(dx);
+          const Real rhoj = rhor[j], mj = massr[j];
+          const Real mu = h_r * vdx / (r2 + eta2_r);
+          const Real pi_ij =
+              vdx < 0 ? (alpha_cp_r * mu + beta_r * mu * mu) * Real(2) / (rhori + rhoj) : Real(0);
+          visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
+          const Real inv_rr = Real(1) / (rhori * rhoj);
+          Real T[6];
+          for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sigr[j].c[c]) * inv_rr;
           if (art_on) {
-            const double fn = art_f_(r);
-            for (int c = 0; c < 6; ++c) T.c[c] += fn * (Ri.c[c] + art[j].c[c]);
+            const Real fn = static_cast<Real>(art_f_(r));
+            for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + artr[j].c[c]);
           }
-          const Vec<D> f = contract<D>(T, gW) - pi_ij * gW;
-          ai += mj * f;
-          A[j] -= mi * f;
-          const double vg = dv.dot(gW);
-          dri += mj * vg;
+          VecR f;
+          for (int a = 0; a < D; ++a) {
+            Real sa = 0;
+            for (int b = 0; b < D; ++b) sa += T[kSymIndex[a][b]] * gW[b];
+            f[a] = sa - pi_ij * gW[a];
+          }
+          ai += (mj * f).template cast<double>();
+          A[j] -= (mri * f).template cast<double>();
+          const Real vg = dv.dot(gW);
+          dri += static_cast<double>(mj * vg);
           double* Sj = &Sc[S * j];
-          Sj[0] += mi * vg;
-          Sj[1] = std::max(Sj[1], std::abs(mu));
+          Sj[0] += static_cast<double>(mri * vg);
+          Sj[1] = std::max(Sj[1], static_cast<double>(std::abs(mu)));
           // L = -sum V (v_i - v_j) (x) grad_i W for both ends (grad_j W_ji = -grad_i W_ij).
           for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) {
-              const double o = dv[a] * gW[b];
-              Li[a * D + b] -= vol[j] * o;
-              Sj[2 + a * D + b] -= voli * o;
+              const Real o = dv[a] * gW[b];
+              Li[a * D + b] -= static_cast<double>(volr[j] * o);
+              Sj[2 + a * D + b] -= static_cast<double>(volri * o);
             }
           if (diffuse) {
+            const double rd2 = nb_r2[k];
+            const double Fd = kernel.F(std::sqrt(rd2));
             const double dz = x[j][D - 1] - xi[D - 1];
             Sym3 psi = add_scaled(sig[j], -1.0, si);
             const double dL = p_.rho * gmag * dz;
             for (int c = 0; c < 3; ++c) psi.c[c] -= (c == D - 1 ? 1.0 : p_.k0) * dL;
-            const double w = -diff_coef * F * r2 / (r2 + eta2);
+            const double w = -diff_coef * Fd * rd2 / (rd2 + eta2);
             Dfi = add_scaled(Dfi, w * vol[j], psi);
             Df[j] = add_scaled(Df[j], -w * voli, psi);
           }

@@ -87,6 +87,12 @@ class SoilModule final : public Module<D> {
   ThreadArrays<double> sca_t_;   // per particle: drho, max |mu|, then D*D of L
   ThreadArrays<Sym3> diff_t_;    // stress diffusion
   ThreadArrays<Vec<D>> wall_f_t_;  // reaction on the solids (Simulation::solid_force)
+#ifdef TALUS_SOIL_PAIR_FLOAT
+  // Float copies for the soil-soil pair terms (rates_with; docs/performance.md "Precision").
+  std::vector<Eigen::Matrix<float, D, 1>> xf_, vf_;
+  std::vector<float> rhof_, massf_, volf_;
+  std::vector<Sym3f> sigf_, artf_;
+#endif
 
   SoilParams p_;
   soil::DpConstants dp_;       // in force now (select_strength)
