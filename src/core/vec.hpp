@@ -23,11 +23,8 @@ struct Sym3f {
   std::array<float, 6> c{0, 0, 0, 0, 0, 0};
 };
 
-// Component (a, b) of a Sym3 for a, b < D: used by pair loops that contract stress with a D-vector.
-// kSymIndex[a][b]: where component (a, b) sits in Sym3::c (xx, yy, zz, xy, yz, xz).
+// kSymIndex[a][b]: where component (a, b) sits in Sym3::c and Sym3f::c (xx, yy, zz, xy, yz,
+// zx); pair loops use it to contract a stress with a D-vector.
 inline constexpr int kSymIndex[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
-inline double sym_at(const Sym3& s, int a, int b) {
-  return s.c[kSymIndex[a][b]];
-}
 
 }  // namespace talus

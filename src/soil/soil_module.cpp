@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
@@ -20,13 +21,13 @@ namespace talus {
 
 namespace {
 
-// (T g)_a = sum_b T_ab g_b over the first D axes (plane strain: x, y).
-template <int D>
-Vec<D> contract(const Sym3& T, const Vec<D>& g) {
-  Vec<D> out;
+// (T g)_a = sum_b T_ab g_b over the first D axes (plane strain: x, y); T a Sym3 or a Sym3f.
+template <int D, class SymT, class VecT>
+VecT contract(const SymT& T, const VecT& g) {
+  VecT out;
   for (int a = 0; a < D; ++a) {
-    double s = 0;
-    for (int b = 0; b < D; ++b) s += sym_at(T, a, b) * g[b];
+    typename VecT::Scalar s = 0;
+    for (int b = 0; b < D; ++b) s += T.c[kSymIndex[a][b]] * g[b];
     out[a] = s;
   }
   return out;
@@ -432,18 +433,13 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
               vdx < 0 ? (alpha_cp_r * mu + beta_r * mu * mu) * Real(2) / (rhori + rhoj) : Real(0);
           visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
           const Real inv_rr = Real(1) / (rhori * rhoj);
-          Real T[6];
-          for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sigr[j].c[c]) * inv_rr;
+          SymR T;
+          for (int c = 0; c < 6; ++c) T.c[c] = (sri.c[c] + sigr[j].c[c]) * inv_rr;
           if (art_on) {
             const Real fn = static_cast<Real>(art_f_(r));
-            for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + artr[j].c[c]);
+            for (int c = 0; c < 6; ++c) T.c[c] += fn * (Rri.c[c] + artr[j].c[c]);
           }
-          VecR f;
-          for (int a = 0; a < D; ++a) {
-            Real sa = 0;
-            for (int b = 0; b < D; ++b) sa += T[kSymIndex[a][b]] * gW[b];
-            f[a] = sa - pi_ij * gW[a];
-          }
+          const VecR f = contract<D>(T, gW) - pi_ij * gW;
           ai += (mj * f).template cast<double>();
           A[j] -= (mri * f).template cast<double>();
           const Real vg = dv.dot(gW);
@@ -459,8 +455,13 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
               Sj[2 + a * D + b] -= static_cast<double>(volri * o);
             }
           if (diffuse) {
+            // In double, F is the pair's; the float build evaluates the kernel again in double.
             const double rd2 = nb_r2[k];
-            const double Fd = kernel.F(std::sqrt(rd2));
+            double Fd;
+            if constexpr (std::is_same_v<Real, double>)
+              Fd = F;
+            else
+              Fd = kernel.F(std::sqrt(rd2));
             const double dz = x[j][D - 1] - xi[D - 1];
             Sym3 psi = add_scaled(sig[j], -1.0, si);
             const double dL = p_.rho * gmag * dz;
