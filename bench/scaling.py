@@ -51,7 +51,6 @@ def main():
         d = os.path.join(work, "dp" + dp)
         case = d + ".xml"
         open(case, "w").write(set_attr(xml, "constants", "dp", dp))
-        subprocess.run([args.talus, "gencase", case, d], check=True, stdout=subprocess.DEVNULL)
         n = int(re.search(r"continuum (\d+), solid (\d+)", subprocess.run(
             [args.talus, "gencase", case, d, "--force"], check=True, capture_output=True, text=True).stdout).group(1))
         steps = max(40, int(args.particle_steps / n))

@@ -305,6 +305,33 @@ void SoilModule<D>::rates(Simulation<D>& sim) {
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { rates_with(sim, k); });
 }
 
+#ifdef TALUS_SOIL_PAIR_FLOAT
+// Float copies of what the soil-soil pair terms read, once per rate evaluation (rates_with).
+template <int D>
+void SoilModule<D>::fill_float_copies() {
+  const std::size_t n = g_.size();
+  xf_.resize(n);
+  vf_.resize(n);
+  rhof_.resize(n);
+  massf_.resize(n);
+  volf_.resize(n);
+  sigf_.resize(n);
+  artf_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    xf_[i] = g_.pos()[i].template cast<float>();
+    vf_[i] = g_.vel()[i].template cast<float>();
+    rhof_[i] = static_cast<float>(g_.rho()[i]);
+    massf_[i] = static_cast<float>(g_.mass()[i]);
+    volf_[i] = static_cast<float>(vol_[i]);
+    for (int c = 0; c < 6; ++c) {
+      sigf_[i].c[c] = static_cast<float>(stress_[i].c[c]);
+      artf_[i].c[c] = static_cast<float>(art_[i].c[c]);
+    }
+  }
+}
+#endif
+
 template <int D>
 template <class K>
 void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
@@ -352,26 +379,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   using Real = float;
   using VecR = Eigen::Matrix<float, D, 1>;
   using SymR = Sym3f;
-  // Float copies of what the soil-soil pair terms read (once per rate evaluation).
-  xf_.resize(n);
-  vf_.resize(n);
-  rhof_.resize(n);
-  massf_.resize(n);
-  volf_.resize(n);
-  sigf_.resize(n);
-  artf_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    xf_[i] = x[i].template cast<float>();
-    vf_[i] = v[i].template cast<float>();
-    rhof_[i] = static_cast<float>(rho[i]);
-    massf_[i] = static_cast<float>(mass[i]);
-    volf_[i] = static_cast<float>(vol[i]);
-    for (int c = 0; c < 6; ++c) {
-      sigf_[i].c[c] = static_cast<float>(sig[i].c[c]);
-      artf_[i].c[c] = static_cast<float>(art[i].c[c]);
-    }
-  }
+  fill_float_copies();
   const VecR* xr = xf_.data();
   const VecR* vr = vf_.data();
   const Real* rhor = rhof_.data();

@@ -89,6 +89,7 @@ class SoilModule final : public Module<D> {
   ThreadArrays<Vec<D>> wall_f_t_;  // reaction on the solids (Simulation::solid_force)
 #ifdef TALUS_SOIL_PAIR_FLOAT
   // Float copies for the soil-soil pair terms (rates_with; docs/performance.md "Precision").
+  void fill_float_copies();
   std::vector<Eigen::Matrix<float, D, 1>> xf_, vf_;
   std::vector<float> rhof_, massf_, volf_;
   std::vector<Sym3f> sigf_, artf_;
