@@ -427,39 +427,58 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         const Real rhori = rhor[i], mri = massr[i], volri = volr[i];
         const SymR sri = sigr[i], Rri = artr[i];
         for (std::uint32_t k = 0; k < cnt; ++k) {
+          // Plain scalar arrays, not Eigen 2-vectors: Eigen packed the pair force into an SSE
+          // pair through the stack after computing it lane by lane, and the packed load could
+          // not be forwarded from the two scalar stores (a quarter of this loop's time in
+          // perf annotate, docs/performance.md step 7). Same operations in the same order.
           const std::uint32_t j = nb[k];
           const Real r2 = static_cast<Real>(nb_r2[k]);
           const Real r = std::sqrt(r2);
-          const VecR dx = xri - xr[j];
           const Real F = static_cast<Real>(kernel.F(r));
-          const VecR gW = F * dx;
-          const VecR dv = vri - vr[j];
-          const Real vdx = dv.dot(dx);
+          const VecR& xj = xr[j];
+          const VecR& vj = vr[j];
+          Real gW[D], dv[D];
+          Real vdx = 0;
+          for (int a = 0; a < D; ++a) {
+            const Real dxa = xri[a] - xj[a];
+            gW[a] = F * dxa;
+            dv[a] = vri[a] - vj[a];
+            vdx += dv[a] * dxa;
+          }
           const Real rhoj = rhor[j], mj = massr[j];
           const Real mu = h_r * vdx / (r2 + eta2_r);
           const Real pi_ij =
               vdx < 0 ? (alpha_cp_r * mu + beta_r * mu * mu) * Real(2) / (rhori + rhoj) : Real(0);
           visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
           const Real inv_rr = Real(1) / (rhori * rhoj);
-          SymR T;
-          for (int c = 0; c < 6; ++c) T.c[c] = (sri.c[c] + sigr[j].c[c]) * inv_rr;
+          const SymR& sj = sigr[j];
+          Real T[6];
+          for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sj.c[c]) * inv_rr;
           if (art_on) {
             const Real fn = static_cast<Real>(art_f_(r));
-            for (int c = 0; c < 6; ++c) T.c[c] += fn * (Rri.c[c] + artr[j].c[c]);
+            const SymR& Rj = artr[j];
+            for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + Rj.c[c]);
           }
-          const VecR f = contract<D>(T, gW) - pi_ij * gW;
-          ai += (mj * f).template cast<double>();
-          A[j] -= (mri * f).template cast<double>();
-          const Real vg = dv.dot(gW);
+          Vec<D>& Aj = A[j];
+          Real vg = 0;
+          for (int a = 0; a < D; ++a) {
+            Real s = 0;
+            for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
+            const Real f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
+            ai[a] += static_cast<double>(mj * f);
+            Aj[a] -= static_cast<double>(mri * f);
+            vg += dv[a] * gW[a];
+          }
           dri += static_cast<double>(mj * vg);
           double* Sj = &Sc[S * j];
           Sj[0] += static_cast<double>(mri * vg);
           Sj[1] = std::max(Sj[1], static_cast<double>(std::abs(mu)));
           // L = -sum V (v_i - v_j) (x) grad_i W for both ends (grad_j W_ji = -grad_i W_ij).
+          const Real volj = volr[j];
           for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) {
               const Real o = dv[a] * gW[b];
-              Li[a * D + b] -= static_cast<double>(volr[j] * o);
+              Li[a * D + b] -= static_cast<double>(volj * o);
               Sj[2 + a * D + b] -= static_cast<double>(volri * o);
             }
           if (diffuse) {
