@@ -178,8 +178,18 @@ Sym3 yield_gradient(const Sym3& sigma, const DpConstants& dp) {
 // ---- Rate form ------------------------------------------------------------------------------
 
 Sym3 jaumann_rotation(const Sym3& sigma, const Spin3& omega) {
-  const Eigen::Matrix3d S = to_matrix(sigma), W = to_matrix(omega);
-  return to_sym3(W * S - S * W);
+  // W S - S W with W antisymmetric and S symmetric is P + P^T for P = W S, since
+  // S W = -(W S)^T. Written out instead of two Eigen 3x3 products and a symmetrisation: the
+  // per-particle stress update was 15 % of T-Case 1 (docs/performance.md, step 8).
+  const auto& c = sigma.c;
+  const double S[3][3] = {{c[0], c[3], c[5]}, {c[3], c[1], c[4]}, {c[5], c[4], c[2]}};
+  const double W[3][3] = {{0, omega.xy, -omega.zx}, {-omega.xy, 0, omega.yz},
+                          {omega.zx, -omega.yz, 0}};
+  double P[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) P[a][b] = W[a][0] * S[0][b] + W[a][1] * S[1][b] + W[a][2] * S[2][b];
+  return Sym3{{2 * P[0][0], 2 * P[1][1], 2 * P[2][2], P[0][1] + P[1][0], P[1][2] + P[2][1],
+               P[2][0] + P[0][2]}};
 }
 
 Sym3 jaumann_elastic_rate(const Sym3& sigma, const Sym3& eps_dot, const Spin3& omega, double K,
