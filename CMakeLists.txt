@@ -15,6 +15,7 @@ option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slo
 option(TALUS_SOIL_PAIR_FLOAT
        "Soil-soil pair terms in single precision (an experiment: docs/performance.md, Precision)" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+option(TALUS_LTO "Link-time optimisation in Release builds (docs/performance.md, step 8)" ON)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
 # Physics modules: each is a plug-in; a build without one has no trace of it (ARCHITECTURE.md).
@@ -28,6 +29,17 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TALUS_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(TALUS_LTO)
+  # Lets the soil law's small pure functions (src/soil/drucker_prager.cpp) inline into the
+  # module's loops; results bitwise the same (docs/performance.md, step 8).
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT talus_ipo_ok OUTPUT talus_ipo_msg LANGUAGES CXX)
+  if(talus_ipo_ok)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+  else()
+    message(STATUS "TALUS_LTO: link-time optimisation not supported here: ${talus_ipo_msg}")
+  endif()
 endif()
 if(TALUS_SOIL_PAIR_FLOAT)
   add_compile_definitions(TALUS_SOIL_PAIR_FLOAT=1)

@@ -427,10 +427,11 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         const Real rhori = rhor[i], mri = massr[i], volri = volr[i];
         const SymR sri = sigr[i], Rri = artr[i];
         for (std::uint32_t k = 0; k < cnt; ++k) {
-          // Plain scalar arrays, not Eigen 2-vectors: Eigen packed the pair force into an SSE
-          // pair through the stack after computing it lane by lane, and the packed load could
-          // not be forwarded from the two scalar stores (a quarter of this loop's time in
-          // perf annotate, docs/performance.md step 7). Same operations in the same order.
+          // Plain scalar arrays, not Eigen 2-vectors: with Eigen the pair force was computed
+          // lane by lane, stored and reloaded as one packed value, a load the CPU cannot
+          // forward from the two stores (perf annotate put a quarter of this loop's samples
+          // on it; the gain measured was a few per cent, docs/performance.md step 6). Same
+          // operations in the same order: results bitwise the same.
           const std::uint32_t j = nb[k];
           const Real r2 = static_cast<Real>(nb_r2[k]);
           const Real r = std::sqrt(r2);
