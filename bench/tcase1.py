@@ -11,12 +11,13 @@ figure of run-out error and surface RMS against wall time (log x).
 
 Default case: xml_cases/tcase1_granular_collapse_E084.xml (E = 0.84 MPa, Bui's own value); the
 8.4 MPa case is --case xml_cases/tcase1_granular_collapse.xml (about 3x more steps).
-Cost with 2 threads and E = 0.84 MPa, 1 s: dp = 4 mm about 15 s, 2 mm about 90 s, 1 mm about
-8x the 2 mm run.
+Cost with 2 threads and E = 0.84 MPa (CFL 0.4), 1 s: dp = 4 mm about 7 s, 2 mm about 45 s,
+1 mm about 8x the 2 mm run.
 
   bench/tcase1.py                                   (dp = 4, 2, 1 mm; results in a temp dir)
   bench/tcase1.py --dps 0.004,0.002 --outdir out/tcase1_bench
   bench/tcase1.py --tmax 2 --dps 0.002              (adds the deposit-stays-still check)
+  bench/tcase1.py --cfl 0.1 --dps 0.002             (another time step; docs/validation.md)
 """
 import argparse
 import json
@@ -140,6 +141,7 @@ def main():
     ap.add_argument("--case", default=DEFAULT_CASE, help="case XML (default the E = 0.84 MPa one)")
     ap.add_argument("--dps", default="0.004,0.002,0.001", help="comma-separated dp values [m]")
     ap.add_argument("--tmax", type=float, default=1.0, help="simulated time [s] (default 1)")
+    ap.add_argument("--cfl", help="CFL number instead of the case's (<constants cfl>)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
     ap.add_argument("--outdir", help="where the runs go (default: a new temp directory)")
@@ -152,6 +154,13 @@ def main():
         xml = open(args.case).read()
     except OSError as e:
         sys.exit(f"bench/tcase1.py: error: {e}")
+    if args.cfl is not None:
+        try:
+            if not float(args.cfl) > 0:
+                raise ValueError
+        except ValueError:
+            sys.exit(f"bench/tcase1.py: error: --cfl: {args.cfl!r} is not a positive number")
+        xml = set_attr(xml, "constants", "cfl", args.cfl)
     dps = [d.strip() for d in args.dps.split(",") if d.strip()]
     for d in dps:
         try:
@@ -173,7 +182,8 @@ def main():
         print(f"  {'ERROR: ' + row['error'] if 'error' in row else 'done'}"
               + (f", wall {lg['wall']:.1f} s" if lg.get("wall") else ""), file=sys.stderr, flush=True)
 
-    print(f"T-Case 1, {os.path.relpath(args.case, ROOT)}, tmax = {args.tmax:g} s, {args.threads} thread(s). "
+    print(f"T-Case 1, {os.path.relpath(args.case, ROOT)}{', CFL ' + args.cfl if args.cfl else ''}, "
+          f"tmax = {args.tmax:g} s, {args.threads} thread(s). "
           f"Experiment: run-out 0.43 m, wall height 0.099 m, failure line 34.8 deg (same fit). "
           f"particle-steps/s counts all particles, walls included.\n")
     print("\n".join(table(rows)))

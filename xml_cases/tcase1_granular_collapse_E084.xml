@@ -4,10 +4,12 @@
      printed in the work we follow. Everything else is the same: a column 0.2 m long x 0.1 m high
      against a fixed wall at x = 0 collapses towards +x on a rigid floor; rho 2650 kg/m^3,
      nu 0.3, c 0, phi 19.8 deg, psi 0; both walls no-slip. The P-wave speed is sqrt(10) times
-     lower, so the time step is about 3x larger.
+     lower, so the time step is about 3x larger. This case also runs at CFL 0.4 instead of 0.2:
+     from 0.1 to 0.4 its figures move no more than from dp 2 to 1 mm (docs/validation.md,
+     "Time step").
      talus gencase xml_cases/tcase1_granular_collapse_E084.xml out/tcase1_E084 -->
 <talus version="1" name="tcase1_granular_collapse_E084" dim="2">
-  <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
+  <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 -9.81"/>
   <materials>
     <soil name="rods" rho="2650" E="0.84e6" nu="0.3" c="0" phi="19.8" psi="0"
           plasticity="bui-rate" visco="0.1" k0="jaky"/>
