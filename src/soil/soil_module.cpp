@@ -179,6 +179,9 @@ void SoilModule<D>::log_config(std::ostream& os) const {
      << " (on the P-wave speed)\n"
      << "  artificial stress eps = " << p_.art_eps << ", n = " << art_n_
      << (p_.art_n > 0 ? "" : " (W(0)/W(dp))") << "\n"
+     << "  gradient correction = "
+     << (p_.gradient_correction ? "bonet-lok (the stress terms of the momentum equation)" : "none")
+     << "\n"
      << "  stress diffusion zeta = " << p_.stress_diffusion
      << (p_.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p_.k0) + ")" : " (off)")
      << "\n"
@@ -302,7 +305,94 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
 template <int D>
 void SoilModule<D>::rates(Simulation<D>& sim) {
   select_strength(sim.time);
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { rates_with(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    if (p_.gradient_correction) correction_with(sim, k);
+    rates_with(sim, k);
+  });
+}
+
+// Bonet & Lok 1999, Eq. 44 in the form that makes the stress pair force conserve angular
+// momentum: with C_k = M_k^-1, M_k = sum_j V_j grad_k W_kj (x) (x_j - x_k) over k's pair
+// partners (soil and solids for a soil particle, soil for a solid particle), the sum
+// sum_j V_j x_kj x (sigma_k C_k grad_k W_kj) is -eps : sigma_k = 0 for a symmetric sigma_k, so
+// the torques of (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j) cancel over all pairs.
+// Where M is poorly conditioned (an isolated particle; a solid particle whose soil partners
+// sit near the edge of its support) C is zero rather than the identity: that particle's own
+// stress term drops out of its pairs and angular momentum stays exact (the identity left
+// 5.5e-7 of it in the closed test, zero leaves round-off).
+template <int D>
+template <class K>
+void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel) {
+  const std::size_t n = g_.size(), ns = sim.solids.size();
+  const Vec<D>* x = g_.pos().data();
+  const double* vol = vol_.data();
+  const Vec<D>* xs = sim.solids.pos().data();
+  const double r2max = kernel.support() * kernel.support();
+  const double vol_w = std::pow(sim.dp, D);
+  const int nt = omp_get_max_threads();
+  m_t_.prepare(nt);
+  ms_t_.prepare(nt);
+  // -F dx (x) dx = grad_i W_ij (x) (x_j - x_i) with grad_i W_ij = F (x_i - x_j); the same
+  // product serves j, whose gradient and separation both change sign.
+  auto outer = [](double F, const Vec<D>& dx, Mat& to, double w) {
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) to[a * D + b] -= w * F * dx[a] * dx[b];
+  };
+  for_each_half_pair<D>(
+      grid_.grid(), x, n, r2max, nt,
+      [&](int t) {
+        m_t_.zeroed(t, n, Mat{});
+        ms_t_.zeroed(t, ns, Mat{});
+      },
+      [&](int t, std::size_t i, const std::uint32_t* nb, const double* nb_r2, std::uint32_t cnt) {
+        std::vector<Mat>& Mt = m_t_.per_thread[t];
+        Mat Mi{};
+        for (std::uint32_t k = 0; k < cnt; ++k) {
+          const std::uint32_t j = nb[k];
+          const Vec<D> dx = x[i] - x[j];
+          const double F = kernel.F(std::sqrt(nb_r2[k]));
+          outer(F, dx, Mi, vol[j]);
+          outer(F, dx, Mt[j], vol[i]);
+        }
+        sim.solid_grid.for_each_range(x[i], [&](std::uint32_t b, std::uint32_t e) {
+          for (std::uint32_t j = b; j < e; ++j) {
+            const Vec<D> dx = x[i] - xs[j];
+            const double r2 = dx.squaredNorm();
+            if (r2 >= r2max) continue;
+            const double F = kernel.F(std::sqrt(r2));
+            outer(F, dx, Mi, vol_w);
+            outer(F, dx, ms_t_.per_thread[t][j], vol[i]);
+          }
+        });
+        for (int q = 0; q < D * D; ++q) Mt[i][q] += Mi[q];
+      });
+  // Below these smallest eigenvalues of M (about 1 for a full support, 0.5 at a flat free
+  // surface) C is zero. Soil: only a particle with next to no neighbours. Solids: a wall or
+  // rock particle that soil covers thinly (a back layer): their inverses reached 1e3 and blew
+  // T-Case 1 up at 1e-8 on det M; 0.1 keeps it stable (docs/validation.md, "Rigid rocks").
+  constexpr double kSoilMinEig = 1e-4, kSolidMinEig = 0.1;
+  auto invert = [&](ThreadArrays<Mat>& parts, std::size_t k, double min_eig) {
+    Eigen::Matrix<double, D, D> M = Eigen::Matrix<double, D, D>::Zero();
+    for (int t = 0; t < nt; ++t)
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) M(a, b) += parts.per_thread[t][k][a * D + b];
+    const Eigen::Matrix<double, D, D> Ms = 0.5 * (M + M.transpose());
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(
+                            Ms, Eigen::EigenvaluesOnly).eigenvalues()[0];
+    const Eigen::Matrix<double, D, D> Cm =
+        lmin > min_eig ? Eigen::Matrix<double, D, D>(M.inverse())
+                       : Eigen::Matrix<double, D, D>::Zero();
+    Mat c;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) c[a * D + b] = Cm(a, b);
+    return c;
+  };
+  corr_.resize(n);
+  corr_s_.resize(ns);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) corr_[i] = invert(m_t_, i, kSoilMinEig);
+#pragma omp parallel for schedule(static)
+  for (std::size_t j = 0; j < ns; ++j) corr_s_[j] = invert(ms_t_, j, kSolidMinEig);
 }
 
 #ifdef TALUS_SOIL_PAIR_FLOAT
@@ -353,6 +443,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   const double h = sim.h;
   const double r2max = kernel.support() * kernel.support();
   const double eta2 = 0.01 * h * h;
+  const bool corr = p_.gradient_correction;
   const double alpha = p_.visco, beta = p_.visco_beta;
   const double rho_w = p_.rho, m_w = p_.rho * std::pow(sim.dp, D), vol_w = std::pow(sim.dp, D);
   const bool art_on = p_.art_eps > 0;
@@ -453,22 +544,50 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
           visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
           const Real inv_rr = Real(1) / (rhori * rhoj);
           const SymR& sj = sigr[j];
-          Real T[6];
-          for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sj.c[c]) * inv_rr;
-          if (art_on) {
-            const Real fn = static_cast<Real>(art_f_(r));
-            const SymR& Rj = artr[j];
-            for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + Rj.c[c]);
-          }
           Vec<D>& Aj = A[j];
           Real vg = 0;
-          for (int a = 0; a < D; ++a) {
-            Real s = 0;
-            for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
-            const Real f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
-            ai[a] += static_cast<double>(mj * f);
-            Aj[a] -= static_cast<double>(mri * f);
-            vg += dv[a] * gW[a];
+          for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
+          if (!corr) {
+            Real T[6];
+            for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sj.c[c]) * inv_rr;
+            if (art_on) {
+              const Real fn = static_cast<Real>(art_f_(r));
+              const SymR& Rj = artr[j];
+              for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + Rj.c[c]);
+            }
+            for (int a = 0; a < D; ++a) {
+              Real s = 0;
+              for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
+              const Real f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
+              ai[a] += static_cast<double>(mj * f);
+              Aj[a] -= static_cast<double>(mri * f);
+            }
+          } else {
+            // Bonet & Lok: each particle's stress acts through its own corrected gradient,
+            // (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j).
+            const double* Ci = corr_[i].data();
+            const double* Cj = corr_[j].data();
+            Real gi[D], gj[D];
+            for (int a = 0; a < D; ++a) {
+              gi[a] = gj[a] = 0;
+              for (int b = 0; b < D; ++b) {
+                gi[a] += static_cast<Real>(Ci[a * D + b]) * gW[b];
+                gj[a] += static_cast<Real>(Cj[a * D + b]) * gW[b];
+              }
+            }
+            const Real fn = art_on ? static_cast<Real>(art_f_(r)) : Real(0);
+            const SymR& Rj = artr[j];
+            for (int a = 0; a < D; ++a) {
+              Real s = 0;
+              for (int b = 0; b < D; ++b) {
+                const int q = kSymIndex[a][b];
+                s += (sri.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
+                if (art_on) s += fn * (Rri.c[q] + Rj.c[q]) * gW[b];
+              }
+              const Real f = s - pi_ij * gW[a];
+              ai[a] += static_cast<double>(mj * f);
+              Aj[a] -= static_cast<double>(mri * f);
+            }
           }
           dri += static_cast<double>(mj * vg);
           double* Sj = &Sc[S * j];
@@ -523,7 +642,23 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
             visc_i = std::max(visc_i, std::abs(mu));
             for (int a = 0; a < D; ++a)
               for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
-            Vec<D> fw = m_w * (contract<D>(T, gW) - pi_ij * gW);
+            Vec<D> fw;
+            if (!corr) {
+              fw = m_w * (contract<D>(T, gW) - pi_ij * gW);
+            } else {
+              // Bonet & Lok, as for soil pairs; the artificial stress is 2 f^n R_i (above).
+              Vec<D> gi = Vec<D>::Zero(), gw = Vec<D>::Zero();
+              for (int a = 0; a < D; ++a)
+                for (int bb = 0; bb < D; ++bb) {
+                  gi[a] += corr_[i][a * D + bb] * gW[bb];
+                  gw[a] += corr_s_[j][a * D + bb] * gW[bb];
+                }
+              Sym3 R2;
+              if (art_on)
+                for (int c = 0; c < 6; ++c) R2.c[c] = 2.0 * art_f_(r) * Ri.c[c];
+              fw = m_w * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
+                          contract<D>(R2, gW) - pi_ij * gW);
+            }
             if (body_of && body_of[j] >= 0 && r < barrier.r0 && r > 0) {
               const Vec<D> nrm = dx / r;
               fw += soil::barrier_acceleration(barrier, r, (vi - vs[j]).dot(nrm)) * nrm;

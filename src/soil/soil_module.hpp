@@ -54,6 +54,9 @@ class SoilModule final : public Module<D> {
   void extrapolate_walls(Simulation<D>& sim, const K& kernel);
   template <class K>
   void rates_with(Simulation<D>& sim, const K& kernel);
+  // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
+  template <class K>
+  void correction_with(Simulation<D>& sim, const K& kernel);
   void set_geostatic_stress(const Simulation<D>& sim);
   // Returns the stress to admissible and gives the equivalent plastic strain increment.
   double admissible(Sym3& sigma) const;
@@ -87,6 +90,12 @@ class SoilModule final : public Module<D> {
   ThreadArrays<double> sca_t_;   // per particle: drho, max |mu|, then D*D of L
   ThreadArrays<Sym3> diff_t_;    // stress diffusion
   ThreadArrays<Vec<D>> wall_f_t_;  // reaction on the solids (Simulation::solid_force)
+  // gradient_correction: per soil particle and per solid particle the matrix C = M^-1 with
+  // M = sum_j V_j grad W_ij (x) (x_j - x_i) over its pair partners (row-major D x D), and the
+  // per-thread sums of M.
+  using Mat = std::array<double, D * D>;
+  std::vector<Mat> corr_, corr_s_;
+  ThreadArrays<Mat> m_t_, ms_t_;
 #ifdef TALUS_SOIL_PAIR_FLOAT
   // Float copies for the soil-soil pair terms (rates_with; docs/performance.md "Precision").
   void fill_float_copies();

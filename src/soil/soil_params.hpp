@@ -33,6 +33,9 @@ struct SoilParams {
   double art_eps = 0;       // artificial stress epsilon (Gray et al. 2001); 0 = off
   double art_n = 0;         // its exponent; 0 = W(0)/W(dp) of the kernel
   double stress_diffusion = 0;  // Feng et al. 2021 zeta; 0 = off
+  // Bonet & Lok 1999 corrected kernel gradient in the stress term of the momentum equation,
+  // which makes the soil conserve angular momentum (docs/case-format.md); off by default.
+  bool gradient_correction = false;
   K0Mode k0_mode = K0Mode::Jaky;
   double k0 = 0;            // the K0 used (Jaky: 1 - sin phi)
   double damping = 0;       // Bui & Fukagawa velocity damping xi; 0 = off

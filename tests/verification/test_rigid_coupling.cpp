@@ -5,7 +5,8 @@
 //     angular momentum to round-off (every pair force is central there); a rock in soil keeps the
 //     linear momentum to round-off; its angular momentum is printed, not asserted: the soil's
 //     stress pair force (sigma_i + sigma_j) . grad W is not central, so SPH soil alone does not
-//     conserve it (docs/validation.md, "Rigid rocks");
+//     conserve it (docs/validation.md, "Rigid rocks"); with the corrected gradient
+//     (gradient_correction="bonet-lok", artificial stress off) it keeps both to round-off;
 //   - a rock resting on a soil bed settles and does not drift (< 1 % dp over 1 s after settling);
 //   - a rock buried in geostatic soil stays in place (< 1 % dp over 1 s);
 //   - a rock dropped onto a soil bed penetrates, stops (|V| < 1 cm/s at the end), and no soil
@@ -235,6 +236,23 @@ TEST(RigidCoupling, RockInSoilConservesLinearMomentum) {
   std::printf("[rock in soil, closed] |dP| / sum m|v| = %.2e; angular momentum (not asserted, "
               "non-central stress pair forces) |dL| / (sum m|v| 1 m) = %.2e\n", dp, dl);
   EXPECT_LT(dp, 1e-13);
+}
+
+// With the corrected gradient (gradient_correction="bonet-lok") the soil's stress pair forces
+// conserve angular momentum too, and the closed system keeps both to round-off. Artificial
+// stress is off here: its pair term f^n (R_i + R_j) grad W is weighted by f^n and is not made
+// conservative by the correction (docs/case-format.md, gradient_correction).
+TEST(RigidCoupling, RockInSoilWithCorrectedGradientConservesAngularMomentum) {
+  const auto [dp0, dl0] = momentum_drift(
+      R"(<soil name="body" rho="1800" E="1e6" nu="0.3" c="2000" phi="30" k0="none" art_stress="0"/>)",
+      "soil");
+  const auto [dp, dl] = momentum_drift(
+      R"(<soil name="body" rho="1800" E="1e6" nu="0.3" c="2000" phi="30" k0="none" art_stress="0" gradient_correction="bonet-lok"/>)",
+      "soil");
+  std::printf("[rock in soil, closed, no artificial stress] uncorrected |dL| / (sum m|v| 1 m) = %.2e; "
+              "Bonet-Lok: |dP| / sum m|v| = %.2e, |dL| / (sum m|v| 1 m) = %.2e\n", dl0, dp, dl);
+  EXPECT_LT(dp, 1e-13);
+  EXPECT_LT(dl, 1e-13);
 }
 
 namespace {
