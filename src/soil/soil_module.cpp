@@ -311,9 +311,9 @@ void SoilModule<D>::rates(Simulation<D>& sim) {
   });
 }
 
-// Bonet & Lok 1999, Eq. 44 in the form that makes the stress pair force conserve angular
-// momentum: with C_k = M_k^-1, M_k = sum_j V_j grad_k W_kj (x) (x_j - x_k) over k's pair
-// partners (soil and solids for a soil particle, soil for a solid particle), the sum
+// Bonet & Lok 1999 (corrected kernel gradient), in the form that makes the stress pair force
+// conserve angular momentum: with C_k = M_k^-1, M_k = sum_j V_j grad_k W_kj (x) (x_j - x_k)
+// over k's pair partners (soil and solids for a soil particle, soil for a solid one), the sum
 // sum_j V_j x_kj x (sigma_k C_k grad_k W_kj) is -eps : sigma_k = 0 for a symmetric sigma_k, so
 // the torques of (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j) cancel over all pairs.
 // Where M is poorly conditioned (an isolated particle; a solid particle whose soil partners
