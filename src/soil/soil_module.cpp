@@ -626,12 +626,11 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
             if (r2 >= r2max) continue;
             const double r = std::sqrt(r2);
             const Vec<D> gW = kernel.F(r) * dx;
-            Sym3 T = add_scaled(si, 1.0, stress_s[j]);
             const double inv_rr = 1.0 / (rhoi * rho_w);
-            for (int c = 0; c < 6; ++c) T.c[c] *= inv_rr;
+            Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
             if (art_on) {
               const double fn = art_f_(r);
-              for (int c = 0; c < 6; ++c) T.c[c] += 2.0 * fn * Ri.c[c];
+              for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
             }
             // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
             const Vec<D> dv = vi - vext_s[j];
@@ -644,20 +643,19 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
               for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
             Vec<D> fw;
             if (!corr) {
+              Sym3 T = add_scaled(si, 1.0, stress_s[j]);
+              for (int c = 0; c < 6; ++c) T.c[c] = T.c[c] * inv_rr + Rw.c[c];
               fw = m_w * (contract<D>(T, gW) - pi_ij * gW);
             } else {
-              // Bonet & Lok, as for soil pairs; the artificial stress is 2 f^n R_i (above).
+              // Bonet & Lok, as for soil pairs.
               Vec<D> gi = Vec<D>::Zero(), gw = Vec<D>::Zero();
               for (int a = 0; a < D; ++a)
                 for (int bb = 0; bb < D; ++bb) {
                   gi[a] += corr_[i][a * D + bb] * gW[bb];
                   gw[a] += corr_s_[j][a * D + bb] * gW[bb];
                 }
-              Sym3 R2;
-              if (art_on)
-                for (int c = 0; c < 6; ++c) R2.c[c] = 2.0 * art_f_(r) * Ri.c[c];
               fw = m_w * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
-                          contract<D>(R2, gW) - pi_ij * gW);
+                          contract<D>(Rw, gW) - pi_ij * gW);
             }
             if (body_of && body_of[j] >= 0 && r < barrier.r0 && r > 0) {
               const Vec<D> nrm = dx / r;
