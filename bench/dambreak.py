@@ -4,7 +4,7 @@
 Runs the first 0.05 s and 0.2 s of simulated time with 1 and 2 threads, each --repeat times, and
 prints the median wall time, steps, particle-steps per second, ns per particle-step, particle
 storage and peak memory per particle, and the share of each phase, as a Markdown table.
-Peer figure (../shared/notes, same machine kind): DualSPHysics CPU, first 0.05 s, 1,571 steps:
+Peer figure (DualSPHysics 5.4 CPU, measured on this machine kind): first 0.05 s, 1,571 steps:
 37.9 s with 1 thread, 20.6 s with 2 threads.
 
   bench/dambreak.py [--repeat 3] [--talus build/release/talus] [--dp 0.01]

@@ -17,7 +17,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_REF = os.path.join(HERE, "..", "..", "shared", "reference", "martin_moyce_1952_dambreak.csv")
+DEFAULT_REF = os.path.join(HERE, "..", "reference", "martin_moyce_1952_dambreak.csv")
 
 
 def case_dp(outdir):
@@ -61,22 +61,21 @@ def main():
     ax.plot(T, Z, label=f"Talus, dp = {dp:g} m")
     if args.release > 0:
         ax.plot(T + args.release, Z, "--", label=f"Talus, T + {args.release:g} (gate release)")
-    if os.path.exists(args.reference):
-        with open(args.reference) as f:
-            rows = [l for l in f if l.strip() and not l.startswith("#") and not l.startswith("T")]
-        ref = np.loadtxt(rows, delimiter=",", ndmin=2)
-        ref = ref[(ref[:, 0] <= T.max() + 1e-9) & (ref[:, 1] * args.width <= args.tank)]
-        ax.plot(ref[:, 0], ref[:, 1], "ko", mfc="none", label="Martin & Moyce 1952")
-        for Te, Ze in ref:
-            if 1.0 <= Te <= 3.0:
-                Zs = np.interp(Te, T, Z)
-                line = f"T = {Te:.3f}: Z_exp = {Ze:.3f}, Z_sph = {Zs:.3f}, error {100 * (Zs - Ze) / Ze:+.1f} %"
-                if args.release > 0:
-                    Zr = np.interp(Te - args.release, T, Z)
-                    line += f"; at T - {args.release:g}: {Zr:.3f}, error {100 * (Zr - Ze) / Ze:+.1f} %"
-                print(line)
-    else:
-        print(f"warning: {args.reference} not found; plotting without the experiment", file=sys.stderr)
+    if not os.path.exists(args.reference):
+        sys.exit(f"{args.reference}: reference data not found (the repository keeps it in reference/)")
+    with open(args.reference) as f:
+        rows = [l for l in f if l.strip() and not l.startswith("#") and not l.startswith("T")]
+    ref = np.loadtxt(rows, delimiter=",", ndmin=2)
+    ref = ref[(ref[:, 0] <= T.max() + 1e-9) & (ref[:, 1] * args.width <= args.tank)]
+    ax.plot(ref[:, 0], ref[:, 1], "ko", mfc="none", label="Martin & Moyce 1952")
+    for Te, Ze in ref:
+        if 1.0 <= Te <= 3.0:
+            Zs = np.interp(Te, T, Z)
+            line = f"T = {Te:.3f}: Z_exp = {Ze:.3f}, Z_sph = {Zs:.3f}, error {100 * (Zs - Ze) / Ze:+.1f} %"
+            if args.release > 0:
+                Zr = np.interp(Te - args.release, T, Z)
+                line += f"; at T - {args.release:g}: {Zr:.3f}, error {100 * (Zr - Ze) / Ze:+.1f} %"
+            print(line)
     ax.set_xlabel("T = t (2g/a)^0.5")
     ax.set_ylabel("Z = z / a")
     ax.set_title("surge front", loc="left")

@@ -2,7 +2,7 @@
 """T-Case 1 (granular column collapse, Bui et al. 2008): compare a Talus run with the experiment.
 
 Reads OUTDIR/run.log (dp) and the snapshots OUTDIR/parts/part_NNNN.h5 (group /soil), by default
-the last one, and the experiment's final free surface and failure line (../shared/reference/).
+the last one, and the experiment's final free surface and failure line (reference/).
 Prints, with units:
 
   deposit surface  h(x) in columns [k dp, (k+1) dp): the highest particle centre + dp/2 (0 where
@@ -53,7 +53,7 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REF_DIR = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "reference"))
+REF_DIR = os.path.normpath(os.path.join(HERE, "..", "reference"))
 DEFAULT_SURFACE_REF = os.path.join(REF_DIR, "bui2008_collapse_surface.csv")
 DEFAULT_FAILURE_REF = os.path.join(REF_DIR, "bui2008_collapse_failure_line.csv")
 
