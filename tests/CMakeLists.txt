@@ -2,13 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # talus_gtest(NAME LABEL src...): one GoogleTest executable, registered test by test under LABEL
-# (unit, verification, validation, long; ARCHITECTURE.md "Tests and evidence").
+# (unit, verification, validation, long; docs/design.md "Tests and evidence").
 function(talus_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE talus_lib GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TALUS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     TALUS_EXE="$<TARGET_FILE:talus>")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -19,6 +18,7 @@ talus_gtest(unit_tests unit
   unit/test_cell_grid.cpp
   unit/test_integrator.cpp
   unit/test_case_reader.cpp
+  unit/test_xml_well_formed.cpp
   unit/test_geometry.cpp
   unit/test_io.cpp
   unit/test_simulation_guard.cpp
@@ -54,6 +54,10 @@ endif()
 
 talus_gtest(validation_tests validation
   validation/test_dambreak.cpp)
+# The dam break at the case's own dp 0.01, the resolution of the peer's figures (about 10 min).
+add_test(NAME dambreak_dp10mm
+  COMMAND validation_tests --gtest_filter=DamBreak.SurgeFrontMatchesMartinMoyce)
+set_tests_properties(dambreak_dp10mm PROPERTIES LABELS long ENVIRONMENT TALUS_DAMBREAK_DP=0.01)
 
 # Bad input through the CLI: every case in tests/bad_input/cases must fail with exit code 2,
 # one line naming file:line and element, and write nothing.
@@ -62,6 +66,14 @@ add_test(NAME bad_input_corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_cases.py
           $<TARGET_FILE:talus> ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/cases)
 set_tests_properties(bad_input_corpus PROPERTIES LABELS unit)
+# Every shipped and generated XML file (cases, study cases, case.xmf, parts.xmf, parts.pvd) is
+# well-formed by Python's strict parser (it runs xml_cases/rock_drop.xml: fluid and rocks).
+if("fluid" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
+  add_test(NAME xml_well_formed
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/xml_well_formed_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(xml_well_formed PROPERTIES LABELS unit)
+endif()
 
 
 # T-Case 1, the granular column collapse against Bui et al. 2008 (soil issue, item 7): a coarse
@@ -102,6 +114,13 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/hard_cases.py --quick
               --talus $<TARGET_FILE:talus> --out ${CMAKE_CURRENT_BINARY_DIR}/hard_cases_quick)
     set_tests_properties(hard_cases_quick PROPERTIES LABELS validation)
+    # ParaView as a client: the default case's parts.xmf and vtk/parts.pvd opened by absolute
+    # and relative paths, and its last frame rendered by tools/render_paraview.py and checked by
+    # its pixels (needs paraview and xvfb: tools/setup.sh --tests).
+    add_test(NAME paraview_client
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/paraview_client_check.py
+              $<TARGET_FILE:talus> --out ${CMAKE_CURRENT_BINARY_DIR}/paraview_client)
+    set_tests_properties(paraview_client PROPERTIES LABELS validation)
   endif()
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly
