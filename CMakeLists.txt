@@ -18,12 +18,14 @@ option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_LTO "Link-time optimisation in Release builds (docs/performance.md, step 8)" ON)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TALUS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
-# Physics modules: each is a plug-in; a build without one has no trace of it (ARCHITECTURE.md).
+# Physics modules: each is a plug-in; a build without one has no trace of it (docs/design.md).
 set(TALUS_MODULES "fluid;soil;rigid" CACHE STRING "Physics modules to build (semicolon-separated)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tinyxml2 REQUIRED)
+# expat checks that a case is well-formed XML, which TinyXML2 does not (src/case/xml_well_formed.hpp).
+find_package(EXPAT REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -1,4 +1,4 @@
-# Layers, dependencies pointing down (ARCHITECTURE.md):
+# Layers, dependencies pointing down (docs/design.md):
 #   app -> run, post -> io, case -> physics modules -> core
 add_library(talus_core STATIC
   core/xml_elem.cpp
@@ -28,6 +28,7 @@ configure_file(core/builtin_modules.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_m
 add_library(talus_lib STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_modules.cpp
   case/case_reader.cpp
+  case/xml_well_formed.cpp
   case/particle_generator.cpp
   io/h5.cpp
   io/case_file.cpp
@@ -39,7 +40,7 @@ add_library(talus_lib STATIC
   post/vtk_export.cpp
   post/slope_stability.cpp)
 target_include_directories(talus_lib PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES})
+target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES} EXPAT::EXPAT)
 foreach(mod IN LISTS TALUS_MODULES)
   target_link_libraries(talus_lib PUBLIC talus_module_${mod})
 endforeach()

@@ -4,12 +4,14 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 
 #include "case/case_def.hpp"
+#include "case/xml_well_formed.hpp"
 #include "core/errors.hpp"
 #include "core/registry.hpp"
 
@@ -262,15 +264,21 @@ void read_output(const XmlElem& e, Execution& ex) {
   e.finish();
 }
 
-CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
+// Exactly one root element, <talus>. Checked before the XML rules (which would say the same
+// in XML's words: "no element found", "junk after document element").
+void require_one_talus_root(const tinyxml2::XMLDocument& doc, const std::string& file) {
   const tinyxml2::XMLElement* root_raw = doc.RootElement();
-  if (!root_raw) throw InputError(cd.file + ": no root element, expected <talus version=\"1\">");
-  const XmlElem root(root_raw, &cd.file);
+  if (!root_raw) throw InputError(file + ": no root element, expected <talus version=\"1\">");
+  const XmlElem root(root_raw, &file);
   if (root.tag() != "talus") root.fail("the root element must be <talus version=\"1\">");
   // TinyXML2 accepts several top-level elements; all but the first would be ignored silently.
   if (const auto* extra = root_raw->NextSiblingElement())
-    XmlElem(extra, &cd.file).fail("a second root element after <talus> (line " +
-                                  std::to_string(root.line()) + "); a case has one <talus>");
+    XmlElem(extra, &file).fail("a second root element after <talus> (line " +
+                               std::to_string(root.line()) + "); a case has one <talus>");
+}
+
+CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
+  const XmlElem root(doc.RootElement(), &cd.file);
   const long version = root.integer("version", 0, 1, 1);
   if (version != 1) root.fail("missing attribute version=\"1\" (the case format version)");
   cd.name = root.str("name");
@@ -368,11 +376,19 @@ CaseDef read_case_text(const std::string& text, const std::string& file_label) {
     throw InputError(file_label + ":" + std::to_string(std::max(1, cd.doc->ErrorLineNum())) +
                      ": malformed XML: " + xml_error(*cd.doc));
   }
+  require_one_talus_root(*cd.doc, file_label);
+  // What TinyXML2 lets through and XML forbids.
+  if (const auto e = xml_well_formedness_error(text))
+    throw InputError(file_label + ":" + std::to_string(e->line) + ": malformed XML: " + e->what +
+                     " (column " + std::to_string(e->column) + ")");
   auto doc = cd.doc;
   return parse(*doc, std::move(cd));
 }
 
 CaseDef read_case_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": a directory, not a case file (CASE.xml)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the case file");
   std::ostringstream ss;
