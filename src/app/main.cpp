@@ -94,8 +94,9 @@ const char* kVtkHelp =
     "usage: talus vtk OUTDIR [--dir VTKDIR] [--no-solids]\n"
     "\n"
     "Writes one VTK unstructured grid per snapshot, VTKDIR/part_NNNN.vtu (default VTKDIR is\n"
-    "OUTDIR/vtk), with fields vel, rho, p, mass, id, mat and group (0 = solid particles), and\n"
-    "VTKDIR/parts.pvd, which ParaView opens as a time series.\n";
+    "OUTDIR/vtk), with the snapshot's fields (vel, rho, p, mass, id, mat, ...) and group (0 a\n"
+    "wall particle, 1 the fluid or soil, 2 a rock particle), and VTKDIR/parts.pvd, which\n"
+    "ParaView opens as a time series.\n";
 
 const char* kFosHelp =
     "usage: talus fos CASE.xml [--srf F] [--nslices N] [--json FILE.json]\n"

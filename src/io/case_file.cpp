@@ -1,5 +1,6 @@
 #include "io/case_file.hpp"
 
+#include <charconv>
 #include <numeric>
 #include <sstream>
 
@@ -37,6 +38,14 @@ std::string xdmf_point_grid(const std::string& name, const std::string& h5_rel,
   }
   o << pad << "</Grid>\n";
   return o.str();
+}
+
+std::string xdmf_case_information(int dim, double dp, int indent) {
+  const std::string pad(indent, ' ');
+  char num[32];  // the shortest text that reads back as the same double
+  const auto end = std::to_chars(num, num + sizeof num, dp).ptr;
+  return pad + "<Information Name=\"dimension\" Value=\"" + std::to_string(dim) + "\"/>\n" + pad +
+         "<Information Name=\"dp\" Value=\"" + std::string(num, end) + "\"/>\n";
 }
 
 namespace {
@@ -201,6 +210,7 @@ void write_case(const std::string& outdir, const CaseDef& cd, const GeneratedPar
 
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n"
+    << xdmf_case_information(cd.constants.dim, cd.constants.dp, 2)
     << xdmf_point_grid("case", "case.h5", "particles", n,
                        {{"vel", 3, "Float", 8}, {"normal", 3, "Float", 8}, {"rho", 1, "Float", 8},
                         {"mass", 1, "Float", 8}, {"id", 1, "UInt", 4}, {"mat", 1, "UInt", 4},

@@ -26,5 +26,8 @@ struct XdmfField {
 };
 std::string xdmf_point_grid(const std::string& name, const std::string& h5_rel, const std::string& group,
                             std::size_t n, const std::vector<XdmfField>& fields, int indent);
+// The XDMF <Information> lines that say what a reader of the points needs beyond the arrays:
+// the dimension and the particle spacing dp (tools/render_paraview.py sizes the points by dp).
+std::string xdmf_case_information(int dim, double dp, int indent);
 
 }  // namespace talus

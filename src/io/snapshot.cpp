@@ -187,10 +187,11 @@ SnapshotGroup write_solids(const Simulation<D>& sim, const std::string& outdir) 
 }
 
 void write_parts_xmf(const std::string& outdir, const std::vector<SnapshotEntry>& entries,
-                     const SnapshotGroup& solids) {
+                     const SnapshotGroup& solids, int dim, double dp) {
   std::ostringstream x;
   x.precision(17);
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n"
+    << xdmf_case_information(dim, dp, 2)
     << "  <Grid Name=\"parts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& e : entries) {
     x << "   <Grid Name=\"part_" << e.index << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"

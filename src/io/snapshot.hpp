@@ -32,8 +32,9 @@ template <int D>
 SnapshotEntry write_snapshot(Simulation<D>& sim, const std::string& outdir, int index);
 template <int D>
 SnapshotGroup write_solids(const Simulation<D>& sim, const std::string& outdir);
+// parts.xmf: the time series of the snapshots, with the dimension and dp of the case.
 void write_parts_xmf(const std::string& outdir, const std::vector<SnapshotEntry>& entries,
-                     const SnapshotGroup& solids);
+                     const SnapshotGroup& solids, int dim, double dp);
 
 // A snapshot read back without knowing the dimension: for `talus measure`, `talus vtk`.
 struct FieldData {

@@ -149,12 +149,13 @@ VtkSeries::VtkSeries(std::string outdir, std::string vtkdir, bool solids)
 
 void VtkSeries::add(const std::string& snapshot_file) {
   const SnapshotData s = read_snapshot(snapshot_file);
+  // `group` says what a point is, the same in every case: 0 a fixed solid (wall), 1 the
+  // continuum (fluid or soil), 2 a rock particle (the snapshot group "rock").
   std::vector<const GroupData*> groups;
   std::vector<std::uint8_t> ids;
-  std::uint8_t k = 1;
   for (const auto& [name, g] : s.groups) {
     groups.push_back(&g);
-    ids.push_back(k++);
+    ids.push_back(name == "rock" ? 2 : 1);
   }
   // Fixed solids do not change between snapshots: parts/solid.h5 is read once per series.
   if (solids_) {

@@ -1,7 +1,7 @@
 // `talus vtk`: one VTK XML unstructured grid (.vtu, raw appended binary) per snapshot, with
 // every particle as a vertex cell, plus a .pvd collection that carries the times. Continuum
-// groups and the solids go into one file; the field "group" (0 solid, 1.. continuum groups in
-// snapshot order) tells them apart.
+// groups and the solids go into one file; the field "group" (0 a wall particle, 1 the fluid or
+// soil, 2 a rock particle) tells them apart.
 #pragma once
 #include <string>
 #include <vector>

@@ -278,7 +278,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       if (!sr.os) throw RunError(sr.path + ": write failed (disk full?)");
     }
     entries.push_back(write_snapshot(sim, out, static_cast<int>(entries.size())));
-    write_parts_xmf(out, entries, solids);
+    write_parts_xmf(out, entries, solids, D, sim.constants.dp);
     if (vtk) vtk->add(out + "/" + entries.back().file);
     log << "snapshot " << entries.back().index << ": t = " << sim.time << " s, step " << sim.step
         << ", particles " << sim.num_particles() << ", removed " << sim.removed << "\n";
@@ -290,7 +290,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
     sim.phases.output += omp_get_wtime() - t0;
   };
   if (opt.resume) {
-    write_parts_xmf(out, entries, solids);
+    write_parts_xmf(out, entries, solids, D, sim.constants.dp);
     if (vtk)
       for (const auto& e : entries) vtk->add(out + "/" + e.file);
   } else {
