@@ -1,5 +1,5 @@
 // Elastic-perfectly-plastic Drucker-Prager soil (Bui, Fukagawa, Sako & Ohno 2008, as restated in
-// the seed paper, Eqs. 4-12, with the slips listed in shared/seed/README.md; equation numbers
+// the seed paper, Eqs. 4-12, read with its slips as docs/paper.md lists them; equation numbers
 // below are the seed paper's) as pure functions:
 // cone constants, invariants, the Jaumann stress rate, Bui's plastic rate form, and two return
 // mappings. No SPH here; the soil module picks the pieces it needs.
@@ -125,7 +125,7 @@ Sym3 yield_gradient(const Sym3& sigma, const DpConstants& dp);
 // is d/dt (R sigma R^T) with dR/dt = omega R, so the stress turns with the material.
 Sym3 jaumann_rotation(const Sym3& sigma, const Spin3& omega);
 
-// Elastic part of seed Eq. 12 with the README slip read as a rate:
+// Elastic part of seed Eq. 12 with its volumetric term read as a rate (docs/paper.md):
 //   dsigma/dt = omega sigma - sigma omega + 2 G e_dot + K tr(eps_dot) I,   e_dot = dev(eps_dot).
 Sym3 jaumann_elastic_rate(const Sym3& sigma, const Sym3& eps_dot, const Spin3& omega, double K,
                           double G);
@@ -137,9 +137,9 @@ struct DpRate {
 // Full seed Eq. 12 (Bui 2008 rate-form plasticity): the elastic rate minus
 //   lambda_dot (3 alpha_psi K I + G s/sqrt(J2)),
 // lambda_dot = (3 alpha_phi K tr(eps_dot) + (G/sqrt(J2)) s:eps_dot) / (9 alpha_phi alpha_psi K + G)
-// (seed Eq. 11, denominator as in the README), applied when the stress is on or outside the
-// cone (f >= -1e-12 (k_c + |I1| + sqrt(J2)), so a stress just scaled back to the surface is not
-// missed by round-off) and lambda_dot > 0. It makes df/dt = 0 to first order; the drift off the
+// (seed Eq. 11, its denominator as Bui 2008 has it, docs/paper.md), applied when the stress is on
+// or outside the cone (f >= -1e-12 (k_c + |I1| + sqrt(J2)), so a stress just scaled back to the
+// surface is not missed by round-off) and lambda_dot > 0. It makes df/dt = 0 to first order; the drift off the
 // cone over a finite step is left to a return mapping (Bui applies BuiScaling after each step).
 DpRate bui_plastic_rate(const Sym3& sigma, const Sym3& eps_dot, const Spin3& omega,
                         const DpConstants& dp, double K, double G);
