@@ -2,7 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # talus_gtest(NAME LABEL src...): one GoogleTest executable, registered test by test under LABEL
-# (unit, verification, validation, long; docs/design.md "Tests and evidence").
+# (unit, verification, validation, long; docs/design.md "Tests and evidence"). The label product
+# holds the tests of the product as a user meets it (README's commands, ParaView as a client):
+# the release suite runs them, the sanitizer suite does not.
 function(talus_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE talus_lib GTest::gtest_main)
@@ -120,7 +122,12 @@ if("soil" IN_LIST TALUS_MODULES)
     add_test(NAME paraview_client
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/paraview_client_check.py
               $<TARGET_FILE:talus> --out ${CMAKE_CURRENT_BINARY_DIR}/paraview_client)
-    set_tests_properties(paraview_client PROPERTIES LABELS validation)
+    set_tests_properties(paraview_client PROPERTIES LABELS product)
+    # README's commands, run as a newcomer would type them (those under a minute each), and
+    # README pointing at nothing outside the repository.
+    add_test(NAME readme_commands
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/readme_commands_check.py)
+    set_tests_properties(readme_commands PROPERTIES LABELS product)
   endif()
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly

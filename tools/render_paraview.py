@@ -1,7 +1,8 @@
-"""Render frames of a Talus run with ParaView (needs pvbatch or pvpython, and a display or
-xvfb-run; Debian: apt-get install paraview xvfb, or tools/setup.sh --tests):
+"""Render frames of a Talus run with ParaView (needs pvbatch or pvpython, and a display; without
+one, tools/xvfb.sh gives a virtual one. Debian: apt-get install paraview xvfb, or
+tools/setup.sh --tests):
 
-  xvfb-run -a pvbatch tools/render_paraview.py RUN [PATTERN] [TIMES] [FIELD] [options]
+  tools/xvfb.sh pvbatch tools/render_paraview.py RUN [PATTERN] [TIMES] [FIELD] [options]
 
   RUN       OUTDIR/parts.xmf or OUTDIR/vtk/parts.pvd of a run (a bare name, a relative or an
             absolute path)
@@ -24,7 +25,7 @@ the run. The fluid or soil is coloured by FIELD (map "Viridis"), each rock by it
 from a palette of warm colours, the walls grey, on a white background, with a colour bar and
 the time.
 
-Example: xvfb-run -a pvbatch tools/render_paraview.py out/slope45_earth_rock/parts.xmf \\
+Example: tools/xvfb.sh pvbatch tools/render_paraview.py out/slope45_earth_rock/parts.xmf \\
              out/slope45_earth_rock/frame_%.2f.png 1,2.5,5 vel
 """
 import argparse

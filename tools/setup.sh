@@ -1,13 +1,28 @@
 #!/usr/bin/env bash
 # Installs what Talus needs on Debian/Ubuntu (only what is missing), then configures and builds
 # the release preset. Safe to run again.
+#   tools/setup.sh           the solver and its Python tools
+#   tools/setup.sh --tests   also what the test suite needs: ParaView and Xvfb (ParaView is
+#                            tested as a client), clang 14 with libFuzzer (the fuzz stage)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tests=0
+for a in "$@"; do
+  case "$a" in
+    --tests) tests=1 ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    *) echo "setup: unknown option '$a' (expected --tests)" >&2; exit 2 ;;
+  esac
+done
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
-PKGS=(cmake ninja-build g++ libeigen3-dev libhdf5-dev libtinyxml2-dev libgtest-dev python3 python3-pip)
+PKGS=(cmake ninja-build g++ git libeigen3-dev libhdf5-dev libtinyxml2-dev libexpat1-dev libgtest-dev
+      python3 python3-pip)
+if [ $tests = 1 ]; then
+  PKGS+=(paraview xvfb clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""ParaView as a client of Talus' output (CTest `paraview_client`, label validation).
+"""ParaView as a client of Talus' output (CTest `paraview_client`, label product).
 
 Runs the default case, xml_cases/slope45_earth_rock.xml, to 0.5 s (three snapshots), writes
-its VTU series (talus vtk), and then, with Debian's ParaView (pvbatch under xvfb-run):
+its VTU series (talus vtk), and then, with Debian's ParaView (pvbatch on a virtual display, tools/xvfb.sh):
 
 1. opens parts.xmf and vtk/parts.pvd by absolute path, by a path relative to the folder above
    the run, by ./NAME and by the bare name from the file's own folder, and checks every time:
@@ -26,8 +26,8 @@ its VTU series (talus vtk), and then, with Debian's ParaView (pvbatch under xvfb
 
   tests/verification/paraview_client_check.py build/release/talus [--out DIR]
 
-Needs pvbatch and xvfb-run (tools/setup.sh --tests installs paraview and xvfb); it fails if
-they are missing. The frames stay in DIR (default: a temporary folder, printed).
+Needs pvbatch and Xvfb (tools/setup.sh --tests installs paraview and xvfb); it fails if they
+are missing. The frames stay in DIR (default: a temporary folder, printed).
 """
 import argparse
 import json
@@ -43,7 +43,7 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CASE = "slope45_earth_rock"
-XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1600x1200x24"]
+XVFB = [os.path.join(ROOT, "tools", "xvfb.sh")]
 TOL = 0.06
 MIN_FOREGROUND, MIN_SOIL, MIN_ROCK, MIN_WALL, MIN_MAP_COLOURS = 0.15, 0.10, 0.01, 0.005, 16
 
@@ -160,7 +160,7 @@ def main():
     ap.add_argument("talus")
     ap.add_argument("--out", help="folder for the run and the frames (default: a temporary one)")
     args = ap.parse_args()
-    for tool in ("pvbatch", "xvfb-run"):
+    for tool in ("pvbatch", "Xvfb"):
         if not shutil.which(tool):
             sys.exit(f"paraview_client_check: {tool} not found (tools/setup.sh --tests installs paraview and xvfb)")
     work = os.path.abspath(args.out or tempfile.mkdtemp(prefix="talus_paraview_"))
