@@ -19,9 +19,9 @@ tools/setup.sh --tests):
                     the colours used (the map's samples, the rocks' palette, the walls' grey and
                     the background), for checking a frame by its pixels
 
-What is drawn: every particle as a disc of diameter dp, the case's particle spacing (read from
-the <Information Name="dp"> of parts.xmf), so the particles tile the material as they do in
-the run. The fluid or soil is coloured by FIELD (map "Viridis"), each rock by its body index
+What is drawn: every particle as a disc that covers its dp x dp cell (radius dp/sqrt(2)), with
+dp the case's particle spacing from the <Information Name="dp"> of parts.xmf, so the particles
+tile the material as they do in the run. The fluid or soil is coloured by FIELD (map "Viridis"), each rock by its body index
 from a palette of warm colours, the walls grey, on a white background, with a colour bar and
 the time.
 

@@ -51,6 +51,10 @@ fi
 echo "test: release build and tests in the clone $clone"
 (cd "$clone" && cmake --preset release >/dev/null && cmake --build --preset release -j "$jobs" &&
    ctest --preset release)
+# The frames the ParaView client test rendered, kept beside this checkout's builds.
+mkdir -p build/test_frames
+cp "$clone"/build/release/tests/paraview_client/*.png build/test_frames/ 2>/dev/null &&
+  echo "test: the ParaView frames are in build/test_frames/"
 
 # 2. The sanitizers, in place.
 cmake --preset debug >/dev/null

@@ -16,7 +16,8 @@ std::string what_is_at(const std::string& text, long at, XML_Error code) {
   if (at < 0 || at > n) return "";
   if (code == XML_ERROR_UNDEFINED_ENTITY)
     return "in this element; XML knows only &amp; &lt; &gt; &quot; &apos; and &#N;";
-  if (code == XML_ERROR_SYNTAX && at < n && (text[at] != '<' || text.compare(at, 9, "<![CDATA[") == 0))
+  const bool cdata = text.compare(at, 9, "<![CDATA[") == 0;
+  if (code == XML_ERROR_SYNTAX && at < n && (text[at] != '<' || cdata))
     return "text or CDATA outside the root element";
   if (code != XML_ERROR_INVALID_TOKEN) return "";
   if (at >= 2 && text.compare(at - 2, 2, "--") == 0) return "\"--\" inside a comment";

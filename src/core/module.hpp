@@ -1,7 +1,8 @@
-// A physics module is a plug-in of the core (docs/design.md, "Modules and models are plug-ins"): it registers
-// by name, owns the particle group of its materials, and contributes per-step work through these
-// hooks. The core calls each hook once per stage per module; pair loops live inside the module,
-// specialised on the kernel at start-up, so there is no virtual call per particle or pair.
+// A physics module is a plug-in of the core (docs/design.md, "Modules and models are
+// plug-ins"): it registers by name, owns the particle group of its materials, and contributes
+// per-step work through these hooks. The core calls each hook once per stage per module; pair
+// loops live inside the module, specialised on the kernel at start-up, so there is no virtual
+// call per particle or pair.
 #pragma once
 #include <limits>
 #include <map>

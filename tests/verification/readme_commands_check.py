@@ -100,7 +100,8 @@ def main():
                                timeout=TIMEOUT_S)
             rc, out = p.returncode, p.stdout
         except subprocess.TimeoutExpired as e:
-            rc, out = "timeout", (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+            rc = "timeout"
+            out = e.stdout.decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
         dt = time.monotonic() - t0
         ok = rc == 0
         print(f"{'ok  ' if ok else 'FAIL'} {dt:6.1f} s  {cmd}")
