@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Installs what Talus needs on Debian/Ubuntu (only what is missing), then configures and builds
-# the release preset. Safe to run again.
-#   tools/setup.sh           the solver and its Python tools
+# Installs what Talus needs on Debian/Ubuntu (only what is missing). Safe to run again.
+#   tools/setup.sh           the solver and its Python tools, then builds the release preset
 #   tools/setup.sh --tests   also what the test suite needs: ParaView and Xvfb (ParaView is
-#                            tested as a client), clang 14 with libFuzzer (the fuzz stage)
+#                            tested as a client), clang 14 with libFuzzer (the fuzz stage);
+#                            it builds nothing, as tools/test.sh builds what it tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tests=0
@@ -40,6 +40,11 @@ if ! python3 -c "import numpy, h5py, matplotlib" >/dev/null 2>&1; then
     python3 -m pip install --quiet --break-system-packages numpy h5py matplotlib
 fi
 
+if [ $tests = 1 ]; then
+  # tools/test.sh builds what it tests (the release build in its clone, debug and fuzz here).
+  echo "setup: installed what the tests need; tools/test.sh builds"
+  exit 0
+fi
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 echo "setup: built build/release/talus"
