@@ -10,7 +10,7 @@
 // both codes release the column at once and the experiment's gate took a finite time, so
 // part of the lead belongs to the method and the experiment, not to either code. Asserted:
 //   1. at those three points every equal-T error <= 18 % and their mean <= 15 %: no worse
-//      than the peer (Talus gave +16.8 / +12.5 / +10.2 % at dp 0.02, +17.3 / +13.6 / +11.2 %
+//      than the peer (Talus gave +16.8 / +12.5 / +10.2 % at dp 0.02, +17.5 / +13.7 / +11.4 %
 //      at dp 0.01), so that a regression of the solver fails.
 // Extra checks, with a release-time correction (labelled as such in the output):
 //   2. with one release delay dT in [0, 0.5] fitted to 0.8 <= T <= 3, every |error| <= 3 %,
