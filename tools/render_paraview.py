@@ -11,8 +11,9 @@ tools/setup.sh --tests):
             snapshot
   FIELD     what colours the fluid or soil (default vel; a vector is drawn as its magnitude)
 
-  --range MIN MAX   fix the colour range (default: the fluid's or soil's own range of FIELD at
-                    each drawn time)
+  --range=MIN,MAX   fix the colour range (default: the fluid's or soil's own range of FIELD at
+                    each drawn time). One word with "=": pvbatch turns a lone "-2000" into
+                    "--2000" before the script sees it
   --size W H        image size in pixels (default: 1200 wide, and in 2D as high as the
                     particles' aspect asks, at least 300)
   --legend FILE     also write FILE (JSON): per frame the time, the field and its range, and
@@ -185,10 +186,12 @@ def main():
     ap.add_argument("pattern", nargs="?")
     ap.add_argument("times", nargs="?", default="last")
     ap.add_argument("field", nargs="?", default="vel")
-    ap.add_argument("--range", nargs=2, type=float, metavar=("MIN", "MAX"))
+    ap.add_argument("--range", metavar="MIN,MAX", type=lambda v: [float(x) for x in v.split(",")])
     ap.add_argument("--size", nargs=2, type=int, metavar=("W", "H"))
     ap.add_argument("--legend", metavar="FILE")
     args = ap.parse_args()
+    if args.range is not None and len(args.range) != 2:
+        fail("--range takes MIN,MAX")
 
     path = os.path.abspath(args.run)
     if not os.path.exists(path):
@@ -231,7 +234,6 @@ def main():
             fail(f"{args.run}: the fluid or soil has no field '{args.field}' "
                  f"(it has {', '.join(sorted(cont.PointData.keys()))})")
         lo, hi = args.range if args.range else field_range(cont, args.field, t)
-        lut.RescaleTransferFunction(lo, hi)
 
         view.ViewTime = t
         if "wall" in parts:
@@ -251,6 +253,7 @@ def main():
         as_discs(d, dp, 1)
         simple.ColorBy(d, ("POINTS", args.field, "Magnitude"))
         d.LookupTable = lut
+        lut.RescaleTransferFunction(lo, hi)  # after ColorBy, which rescales to the data
         d.SetScalarBarVisibility(view, True)
         bar = simple.GetScalarBar(lut, view)
         unit = UNITS.get(args.field, "")
@@ -281,7 +284,8 @@ def main():
             ctf.GetColor(v, rgb)
             return rgb
         legend.append({
-            "file": out, "time": t, "field": args.field, "range": [lo, hi], "dp": dp,
+            "file": out, "time": t, "field": args.field, "dp": dp,
+            "range": [lut.RGBPoints[0], lut.RGBPoints[-4]],  # as drawn
             "map": SOIL_MAP,
             "map_colours": [colour(lo + (hi - lo) * k / 63) for k in range(64)],
             "rock_palette": [list(c) for c in ROCK_PALETTE] if "rock" in parts else [],

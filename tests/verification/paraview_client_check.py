@@ -18,8 +18,8 @@ its VTU series (talus vtk), and then, with Debian's ParaView (pvbatch on a virtu
    - at least 15 % of the pixels are not background;
    - at least 10 % have a colour of the soil's map;
    - at least 1 % have a rock colour and at least 0.5 % the walls' grey;
-   - the soil's pixels span at least 16 of the map's 64 colours (a colour range that fits the
-     data; a range far wider than the data draws the soil in one colour).
+   - the soil's pixels span at least 16 of the map's 64 colours, and the colour range is the
+     soil's own range of speed at that time, read from the snapshot (to 1e-6 of its maximum).
    Measured on the default case at 0.5 s (1200 x 415 pixels): 25.2 % not background, 18.5 %
    soil, 3.0 % rock, 2.1 % wall, 64 of 64 map colours, from either file (docs/validation.md,
    "ParaView as a client").
@@ -70,6 +70,17 @@ def expected(outdir):
     with h5py.File(os.path.join(outdir, "case.h5")) as f:
         n_case = int(f.attrs["num_particles"])
     return times, n, n_case, fields
+
+
+def soil_speed_range(outdir, t):
+    """[min, max] of the soil's speed in the snapshot at time t, read with h5py."""
+    for name in sorted(os.listdir(os.path.join(outdir, "parts"))):
+        if name.startswith("part_"):
+            with h5py.File(os.path.join(outdir, "parts", name)) as f:
+                if abs(float(f.attrs["time"]) - t) < 1e-9:
+                    speed = np.linalg.norm(f["soil/vel"][:], axis=1)
+                    return float(speed.min()), float(speed.max())
+    raise RuntimeError(f"no snapshot at t = {t}")
 
 
 def check_opens(outdir, failures):
@@ -186,6 +197,11 @@ def main():
             continue
         for frame in json.load(open(leg)):
             check_frame(frame["file"], frame, failures, label)
+            lo, hi = soil_speed_range(outdir, frame["time"])
+            got = frame["range"]
+            if abs(got[0] - lo) > 1e-6 * hi or abs(got[1] - hi) > 1e-6 * hi:
+                failures.append(f"{label}: colour range {got}, the soil's speed at t = {frame['time']} "
+                                f"spans [{lo}, {hi}]")
 
     if failures:
         print("FAILED:\n  " + "\n  ".join(failures))
