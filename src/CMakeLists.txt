@@ -12,7 +12,7 @@ target_compile_definitions(talus_core PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 # Pure rigid-body laws (mass properties, rigid motion; src/rigid/README.md), built whatever
 # TALUS_MODULES says: the unit tests use them, and the rigid/bodies module will link them.
 add_library(talus_rigid_laws STATIC rigid/mass_properties.cpp rigid/rigid_motion.cpp
-  rigid/body_shape.cpp rigid/contact_law.cpp rigid/dem_contacts.cpp)
+  rigid/body_shape.cpp rigid/contact_law.cpp rigid/dem_contacts.cpp rigid/prescribed_motion.cpp)
 target_link_libraries(talus_rigid_laws PUBLIC talus_core)
 
 # Physics modules: each directory builds talus_module_<name> and defines register_<name>().

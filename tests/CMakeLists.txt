@@ -26,6 +26,7 @@ talus_gtest(unit_tests unit
   unit/test_simulation_guard.cpp
   unit/test_slope_stability.cpp
   unit/test_rigid_body.cpp
+  unit/test_prescribed_motion.cpp
   unit/test_dem_laws.cpp)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
@@ -47,7 +48,8 @@ if("soil" IN_LIST TALUS_MODULES)
 endif()
 if("soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
   # Rocks as rigid bodies in soil and fluid: free flight, momentum, rest, burial, impact.
-  target_sources(verification_tests PRIVATE verification/test_rigid_coupling.cpp)
+  target_sources(verification_tests PRIVATE verification/test_rigid_coupling.cpp
+    verification/test_prescribed_motion_run.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)
   # DEM contacts: impact restitution, friction on a tilted wall, sliding, a stack, a collision.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/rigid_body_def.hpp"
 #include "core/xml_elem.hpp"
 
 namespace tinyxml2 {
@@ -69,6 +70,7 @@ struct CaseDef {
   Eigen::Vector3d domain_lo{0, 0, 0}, domain_hi{0, 0, 0};
   Execution execution;
   std::vector<ProbeDef> probes;
+  std::vector<BodyMotion> motions;  // <motion>: prescribed motions of rigid bodies
   std::shared_ptr<tinyxml2::XMLDocument> doc;  // keeps MaterialDef::elem alive
 
   int material_index(const std::string& name) const;

@@ -1,5 +1,5 @@
 // Case format v1 reader: <talus version="1" name dim> with <constants>, <materials>,
-// <geometry>, <domain>, <execution>, <probes>, <output>. Every element and attribute is checked;
+// <geometry>, <domain>, <execution>, <probes>, <output>, <motion>. Every element and attribute is checked;
 // the first problem ends the read with "file:line: <element>: what was expected".
 #include <tinyxml2.h>
 
@@ -256,6 +256,98 @@ void read_probes(const XmlElem& e, CaseDef& cd) {
   }
 }
 
+// <motion>: one <body name start release> per driven rigid body, each a sequence of <rect>,
+// <rot> and <table> segments (docs/case-format.md, "Prescribed motion").
+MotionSegment read_segment(const XmlElem& c, int D) {
+  MotionSegment s;
+  s.where = c.where();
+  const std::string tag = c.tag();
+  if (tag == "rect") {
+    s.kind = MotionSegment::Kind::Rect;
+    s.duration = c.num_in("duration", std::nullopt, 0, kInf, true);
+    s.vel = to3(c.vec("vel", D));
+  } else if (tag == "rot") {
+    s.kind = MotionSegment::Kind::Rot;
+    s.duration = c.num_in("duration", std::nullopt, 0, kInf, true);
+    if (D == 2)
+      s.omega[2] = c.num("omega");
+    else
+      s.omega = to3(c.vec("omega", 3));
+    s.has_center = c.has("center");
+    if (s.has_center) s.center = to3(c.vec("center", D));
+  } else {
+    s.kind = MotionSegment::Kind::Table;
+    const std::vector<std::string> cols = c.names("columns", "");
+    if (cols.empty() || cols[0] != "t")
+      c.fail("attribute 'columns': the first column is t, then any of vx, vy" +
+             std::string(D == 3 ? ", vz" : ", omega"));
+    std::vector<int> slot;  // 0..2 a velocity component, 3 omega
+    for (std::size_t k = 1; k < cols.size(); ++k) {
+      const std::string& n = cols[k];
+      int q = n == "vx" ? 0 : n == "vy" ? 1 : n == "vz" && D == 3 ? 2 : n == "omega" && D == 2 ? 3 : -1;
+      if (q < 0)
+        c.fail("attribute 'columns': unknown column '" + n + "', expected vx, vy" +
+               std::string(D == 3 ? ", vz (a 3D table does not rotate the body)" : ", omega"));
+      if (std::find(slot.begin(), slot.end(), q) != slot.end())
+        c.fail("attribute 'columns': '" + n + "' is listed twice");
+      slot.push_back(q);
+    }
+    const int stride = static_cast<int>(cols.size());
+    const std::vector<double> data = c.list("data", stride, 2 * stride);
+    for (std::size_t r = 0; r < data.size(); r += stride) {
+      const double t = data[r];
+      if (s.times.empty() ? t != 0 : !(t > s.times.back())) {
+        std::ostringstream os;
+        os << "attribute 'data': row " << r / stride + 1 << " has t = " << t
+           << "; the first row is t = 0 and times increase";
+        c.fail(os.str());
+      }
+      Eigen::Vector3d v = Eigen::Vector3d::Zero();
+      double w = 0;
+      for (std::size_t k = 0; k < slot.size(); ++k) (slot[k] == 3 ? w : v[slot[k]]) = data[r + 1 + k];
+      s.times.push_back(t);
+      s.table_vel.push_back(v);
+      s.table_omega.push_back(w);
+    }
+    s.duration = s.times.back();
+  }
+  c.only_children({});
+  c.finish();
+  return s;
+}
+
+void read_motion(const XmlElem& e, CaseDef& cd) {
+  const int D = cd.constants.dim;
+  e.only_children({"body"});
+  e.finish();
+  for (const XmlElem& b : e.children()) {
+    BodyMotion m;
+    m.where = b.where();
+    m.body = b.str("name");
+    const GeometryCmd* fill = nullptr;
+    for (const auto& g : cd.geometry)
+      if (g.body >= 0 && g.body_name == m.body) fill = &g;
+    if (!fill) {
+      std::string names;
+      for (const auto& g : cd.geometry)
+        if (g.body >= 0) names += (names.empty() ? "" : ", ") + g.body_name;
+      b.fail("attribute 'name': no rigid body '" + m.body + "' in <geometry>" +
+             (names.empty() ? " (the case has none)" : ", expected one of " + names));
+    }
+    for (const auto& other : cd.motions)
+      if (other.body == m.body) b.fail("body '" + m.body + "' has a motion already (" + other.where + ")");
+    if (fill->vel.norm() > 0 || fill->omega.norm() > 0)
+      b.fail("body '" + m.body + "' is driven by its motion: give it no vel or omega in " + fill->where);
+    m.start = b.num_in("start", 0.0, 0, kInf);
+    m.release = b.choice("after", "hold", {"hold", "release"}) == "release";
+    b.only_children({"rect", "rot", "table"});
+    b.finish();
+    for (const XmlElem& c : b.children()) m.segments.push_back(read_segment(c, D));
+    if (m.segments.empty()) b.fail("no motion segments: give <rect>, <rot> or <table>");
+    cd.motions.push_back(std::move(m));
+  }
+}
+
 void read_output(const XmlElem& e, Execution& ex) {
   ex.vtk = e.flag("vtk", false);
   ex.bodies_every = e.num_in("bodies_every", 0.0, 0, kInf);
@@ -287,7 +379,7 @@ CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
   cd.constants.dim = static_cast<int>(root.integer("dim", 2, 2, 3));
   root.finish();
   root.only_children({"constants", "materials", "geometry", "domain", "execution", "probes",
-                      "output"});
+                      "output", "motion"});
 
   auto need = [&](const char* tag) {
     auto c = root.child(tag);
@@ -315,6 +407,7 @@ CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
   read_execution(need("execution"), cd.execution);
   if (auto p = root.child("probes")) read_probes(*p, cd);
   if (auto o = root.child("output")) read_output(*o, cd.execution);
+  if (auto m = root.child("motion")) read_motion(*m, cd);
   return cd;
 }
 

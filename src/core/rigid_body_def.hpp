@@ -30,4 +30,39 @@ struct RigidBodyDef {
   std::vector<double> shape_data;
 };
 
+// A prescribed motion of one rigid body (`<motion>` in the case file, docs/case-format.md): a
+// sequence of segments that fix the body's velocity and angular velocity as functions of time,
+// starting at `start`. Before `start` the body is held where the case put it; after the last
+// segment it is held at rest (release = false) or left to its loads (release = true). The
+// kinematics are evaluated in closed form (src/rigid/prescribed_motion.hpp).
+struct MotionSegment {
+  enum class Kind { Rect, Rot, Table };
+  Kind kind = Kind::Rect;
+  double duration = 0;  // s; a table's is its last time
+  // Rect: the centre's velocity (no rotation). Rot: the angular velocity (2D: z only) about the
+  // fixed world point `center` (has_center false: the body's centre at the segment's start).
+  Eigen::Vector3d vel = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  bool has_center = false;
+  // Table: times from the segment's start (the first 0, increasing) and at each time the
+  // centre's velocity and (2D) the angular velocity about the centre, linear between rows.
+  std::vector<double> times;
+  std::vector<Eigen::Vector3d> table_vel;
+  std::vector<double> table_omega;
+  std::string where;  // file:line: <element>
+};
+
+struct BodyMotion {
+  std::string body;  // the body's name (a fill's name attribute)
+  double start = 0;
+  bool release = false;
+  std::vector<MotionSegment> segments;
+  std::string where;
+  double end() const {
+    double t = start;
+    for (const auto& s : segments) t += s.duration;
+    return t;
+  }
+};
+
 }  // namespace talus

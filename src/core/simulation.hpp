@@ -77,6 +77,7 @@ class Simulation {
   // normal: x + surface n is a point of the wall's (or rock's) exact surface (DEM contacts).
   std::vector<double>& solid_surface;
   std::vector<RigidBodyDef> bodies;
+  std::vector<BodyMotion> motions;  // prescribed motions of some bodies (by body name)
 
   std::vector<std::unique_ptr<Module<D>>> modules;
 

@@ -80,6 +80,17 @@ void BodiesModule<D>::setup(Simulation<D>& sim, bool) {
     }
     x0_[b] = body_[b].x;
   }
+  q0_.resize(nb);
+  motion_.assign(nb, nullptr);
+  kin_.assign(nb, rigid::Kinematics<D>{});
+  for (std::size_t b = 0; b < nb; ++b) q0_[b] = body_[b].orientation;
+  for (const BodyMotion& m : sim.motions) {
+    std::size_t b = 0;
+    while (b < nb && def_[b].name != m.body) ++b;
+    if (b == nb) throw InputError(m.where + ": no rigid body '" + m.body + "' in the case");
+    motion_[b] = &m;
+  }
+  drive(sim.time);
   // Body-frame offsets and normals of every body particle, from the positions at t = 0 (the
   // case's, also when resuming: restore_state then moves the particles).
   ParticleSet<D>& s = sim.solids;
@@ -154,16 +165,51 @@ RigidLoads<D> BodiesModule<D>::total_load(std::size_t b) const {
 }
 
 template <int D>
-void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
+template <class Pick>
+void BodiesModule<D>::drive(double t, Pick&& pick) {
+  for (std::size_t b = 0; b < body_.size(); ++b) {
+    if (!motion_[b] || !pick(b)) continue;
+    kin_[b] = rigid::prescribed_state<D>(*motion_[b], x0_[b], q0_[b], t);
+    if (!kin_[b].driven) continue;  // released: the body keeps the state the motion left
+    RigidBody<D>& B = body_[b];
+    B.x = kin_[b].x;
+    B.v = kin_[b].v;
+    B.orientation = kin_[b].orientation;
+    B.omega = kin_[b].omega;
+  }
+}
+
+template <int D>
+RigidLoads<D> BodiesModule<D>::drive_load(std::size_t b) const {
+  RigidLoads<D> L;
+  if (!motion_[b] || !kin_[b].driven) return L;
+  const RigidBody<D>& B = body_[b];
+  const Vec<D> other = load_[b].force + B.mass * gravity_ + contact_mean_[b].force;
+  L.force = B.mass * kin_[b].a - other;
+  if constexpr (D == 2) {
+    L.torque = B.inertia * kin_[b].alpha - (load_[b].torque + contact_mean_[b].torque);
+  } else {
+    const Eigen::Matrix3d R = rigid::rotation_matrix(B.orientation);
+    const Eigen::Matrix3d Iw = R * B.inertia * R.transpose();
+    L.torque = Iw * kin_[b].alpha + B.omega.cross(Iw * B.omega) -
+               (load_[b].torque + contact_mean_[b].torque);
+  }
+  return L;
+}
+
+template <int D>
+void BodiesModule<D>::integrate_with_contacts(double t0, double T, bool keep) {
   const double hmax = dem_.max_substep();
   const long n = std::max(1L, static_cast<long>(std::ceil(T / hmax - 1e-9)));
   const double h = T / static_cast<double>(n);
   const std::size_t nb = body_.size();
   std::vector<RigidBody<D>> sub(nb);
   std::vector<RigidLoads<D>> mid(nb), mean(nb);
+  auto involved = [&](std::size_t b) { return dem_.involved(b); };
   for (long k = 0; k < n; ++k) {
     for (std::size_t b = 0; b < nb; ++b)
       if (dem_.involved(b)) rigid::rigid_predict(body_[b], sub[b], total_load(b), h);
+    drive(t0 + (static_cast<double>(k) + 0.5) * h, involved);
     for (auto& L : mid) L = RigidLoads<D>{};
     dem_.evaluate(body_, h, mid);
     contact_ = mid;
@@ -175,6 +221,7 @@ void BodiesModule<D>::integrate_with_contacts(double T, bool keep) {
       mean[b].force += (h / T) * mid[b].force;
       mean[b].torque += (h / T) * mid[b].torque;
     }
+    drive(t0 + static_cast<double>(k + 1) * h, involved);
   }
   if (keep) {
     contact_mean_ = mean;
@@ -193,6 +240,11 @@ void BodiesModule<D>::place_particles(Simulation<D>& sim) {
   std::vector<rigid::Angular<D>> alpha(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     R[b] = rigid::rotation_matrix(body_[b].orientation);
+    if (motion_[b] && kin_[b].driven) {
+      acc[b] = kin_[b].a;
+      alpha[b] = kin_[b].alpha;
+      continue;
+    }
     const RigidLoads<D> L = total_load(b);
     acc[b] = L.force / body_[b].mass;
     alpha[b] = angular_acc(body_[b], L.torque);
@@ -254,10 +306,11 @@ void BodiesModule<D>::predict(Simulation<D>& sim, double dt) {
       }
     const auto histories = dem_.contacts;
     const auto loads = contact_;
-    integrate_with_contacts(0.5 * dt, false);
+    integrate_with_contacts(sim.time, 0.5 * dt, false);
     dem_.contacts = histories;
     contact_ = loads;
   }
+  drive(sim.time + 0.5 * dt);
   place_particles(sim);
 }
 
@@ -273,8 +326,9 @@ void BodiesModule<D>::correct(Simulation<D>& sim, double dt) {
       else
         rigid::rigid_correct(body_[b], start_[b], total_load(b), dt);
     }
-    integrate_with_contacts(dt, true);
+    integrate_with_contacts(sim.time, dt, true);
   }
+  drive(sim.time + dt);
   check_bodies(sim);
   place_particles(sim);
 }
@@ -400,9 +454,10 @@ std::string BodiesModule<D>::series_header(std::size_t k) const {
   if (k == 1)
     return D == 2 ? "time,body,name,other,fn,ftx,fty,nx,ny,x,y,overlap,length,sliding"
                   : "time,body,name,other,fn,ftx,fty,ftz,nx,ny,nz,x,y,z,overlap,area,sliding";
-  return D == 2 ? "time,body,name,x,y,angle,vx,vy,omega,fx,fy,torque,ux,uy,cfx,cfy,ctorque"
+  return D == 2 ? "time,body,name,x,y,angle,vx,vy,omega,fx,fy,torque,ux,uy,cfx,cfy,ctorque,"
+                  "dfx,dfy,dtorque"
                 : "time,body,name,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,ux,uy,uz,"
-                  "cfx,cfy,cfz,ctx,cty,ctz";
+                  "cfx,cfy,cfz,ctx,cty,ctz,dfx,dfy,dfz,dtx,dty,dtz";
 }
 
 template <int D>
@@ -448,6 +503,12 @@ std::string BodiesModule<D>::series_rows(std::size_t k, const Simulation<D>& sim
       o << "," << contact_mean_[b].torque;
     else
       for (int a = 0; a < 3; ++a) o << "," << contact_mean_[b].torque[a];
+    const RigidLoads<D> drv = drive_load(b);
+    for (int a = 0; a < D; ++a) o << "," << drv.force[a];
+    if constexpr (D == 2)
+      o << "," << drv.torque;
+    else
+      for (int a = 0; a < 3; ++a) o << "," << drv.torque[a];
     o << "\n";
   }
   return o.str();
@@ -475,6 +536,11 @@ void BodiesModule<D>::log_config(std::ostream& os) const {
       os << "I = " << body_[b].inertia << " kg m";
     else
       os << "principal I = [" << body_[b].inertia.diagonal().transpose() << "] kg m^2";
+    if (const BodyMotion* m = motion_[b]) {
+      os << "\n    prescribed motion (" << m->where << "): held until t = " << m->start << " s, "
+         << m->segments.size() << " segment(s) to t = " << m->end() << " s, then "
+         << (m->release ? "released to its loads" : "held at rest");
+    }
     os << "\n    contact material: E = " << r.E << " Pa, nu = " << r.nu
        << ", restitution = " << r.restitution << ", friction = " << r.friction
        << (r.contact ? "" : " (contacts off for this rock)") << "\n";

@@ -2,7 +2,9 @@
 // soil"; the seed's Eqs. 13-15). The continuum modules treat rock particles as moving walls
 // (stress and velocity extrapolated onto them, Adami et al. 2012 with g - a_w) and write the
 // reaction of each pair term into Simulation::solid_force, so the force on a rock particle is
-// exactly minus what it exerts on its continuum neighbours. This module sums those forces into
+// exactly minus what it exerts on its continuum neighbours. A body with a prescribed motion
+// (<motion>, prescribed_motion.hpp) follows it instead while it is driven, and bodies.csv
+// gives the load its drive applies. This module sums those forces into
 // a force and a torque about each body's centre, adds gravity, steps the body with the core's
 // drift-kick-drift scheme (rigid_predict / rigid_correct: second order, exact for constant
 // loads) and puts each particle at x + R r_b with velocity V + Omega x r and acceleration
@@ -21,6 +23,7 @@
 #include "core/module.hpp"
 #include "core/rigid_body_def.hpp"
 #include "rigid/dem_contacts.hpp"
+#include "rigid/prescribed_motion.hpp"
 #include "rigid/rigid_motion.hpp"
 #include "rigid/rock_params.hpp"
 
@@ -58,9 +61,19 @@ class BodiesModule final : public Module<D> {
   // The loads that step body b: the continuum's plus gravity.
   rigid::RigidLoads<D> total_load(std::size_t b) const;
   void check_bodies(const Simulation<D>& sim) const;
-  // Sub-stepped integration over T from the current state (contacts evaluated each sub-step).
-  void integrate_with_contacts(double T, bool keep);
+  // Sub-stepped integration over T from the current state at time t0 (contacts evaluated each
+  // sub-step; driven bodies follow their motion).
+  void integrate_with_contacts(double t0, double T, bool keep);
   void setup_contacts(const Simulation<D>& sim);
+  // Puts every driven body for which pick(b) holds in its prescribed state at time t.
+  template <class Pick>
+  void drive(double t, Pick&& pick);
+  void drive(double t) {
+    drive(t, [](std::size_t) { return true; });
+  }
+  // The force and torque that the prescribed motion of body b applies: M A - F and
+  // I alpha (+ Omega x I Omega in 3D) - T, F and T all its other loads (zero for a free body).
+  rigid::RigidLoads<D> drive_load(std::size_t b) const;
 
   std::vector<RigidBodyDef> def_;
   std::vector<RockParams> rock_of_body_;
@@ -74,6 +87,9 @@ class BodiesModule final : public Module<D> {
   double sub_dt_min_ = 0;
   double max_depth_ = 0;   // the deepest mean contact overlap (A / L) of the run
   std::vector<Vec<D>> x0_;                  // centres at t = 0, for the displacement output
+  std::vector<rigid::Orientation<D>> q0_;   // orientations at t = 0, where a motion starts
+  std::vector<const BodyMotion*> motion_;   // per body: its prescribed motion, or null
+  std::vector<rigid::Kinematics<D>> kin_;   // per body: its prescribed state, latest drive()
   Vec<D> gravity_ = Vec<D>::Zero();
   std::vector<Vec<D>>* offset_ = nullptr;   // solids: body-frame offset from the centre
   std::vector<Vec<D>>* normal_b_ = nullptr; // solids: body-frame wall normal

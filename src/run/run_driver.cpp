@@ -95,6 +95,7 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
     sim.solid_surface[k] = gp.surface[solids[k]];
   }
   sim.bodies = gp.bodies;
+  sim.motions = lc.def.motions;
   const Registry& reg = Registry::instance();
   for (const auto& [name, idx] : by_module) {
     auto mod = reg.make<D>(name);

@@ -81,9 +81,10 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   if (p.k0_mode != K0Mode::None && !vertical_down && cst.gravity.norm() > 0)
     e.fail("a K0 initial stress needs gravity along -" + std::string(D == 2 ? "y" : "z") +
            "; use k0=\"none\"");
-  if (p.stress_diffusion > 0 && !vertical_down)
+  // Without gravity there is no lithostatic part to remove.
+  if (p.stress_diffusion > 0 && !vertical_down && cst.gravity.norm() > 0)
     e.fail("stress diffusion removes a lithostatic stress and needs gravity along -" +
-           std::string(D == 2 ? "y" : "z"));
+           std::string(D == 2 ? "y" : "z") + " (or none)");
   p.damping = e.num_in("damping", 0.0, 0, 100);
   p.damping_until = e.num_in("damping_until", 0.0, 0, inf);
   if (p.damping > 0 && p.damping_until <= 0)
