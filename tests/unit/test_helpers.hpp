@@ -61,6 +61,24 @@ inline RunSummary gencase_and_run(const std::string& xml, const std::string& dir
   return run_case(opt);
 }
 
+// bodies.csv of a run as rows of numbers, the name column (the third) skipped: time, body,
+// then the rest in the header's order.
+inline std::vector<std::vector<double>> bodies_csv(const std::string& outdir) {
+  std::ifstream in(outdir + "/bodies.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::vector<double> r;
+    int k = 0;
+    for (std::string v; std::getline(ls, v, ','); ++k)
+      if (k != 2) r.push_back(std::stod(v));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
 // probes.csv as columns by header name.
 inline std::map<std::string, std::vector<double>> read_csv(const std::string& path) {
   std::ifstream in(path);

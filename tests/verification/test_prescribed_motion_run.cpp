@@ -6,33 +6,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "../unit/test_helpers.hpp"
 
 using namespace talus;
 
-namespace {
-
-// bodies.csv as rows of numbers (the name column skipped).
-std::vector<std::vector<double>> csv_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    int k = 0;
-    for (std::string v; std::getline(ls, v, ','); ++k)
-      if (k != 2) r.push_back(std::stod(v));
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-}  // namespace
 
 // A 0.2 x 0.1 m plate (centre (0.5, 0.55) m) held for 0.05 s, pushed 8 mm into a cohesive soil
 // bed at 0.08 m/s, turned by 0.1 rad about its centre in 0.1 s, then released. bodies.csv
@@ -65,7 +43,7 @@ TEST(PrescribedMotionRun, PlateFollowsItsSegmentsAndReportsItsDrive) {
 )";
   test::ScratchDir dir;
   test::gencase_and_run(xml, dir.str(), 0, 2);
-  const auto rows = csv_rows(dir.str() + "/bodies.csv");
+  const auto rows = test::bodies_csv(dir.str());
   ASSERT_GT(rows.size(), 100u);
   const double M = 7800 * 0.2 * 0.1, g = 9.81;
   double worst_x = 0, worst_drive = 0, peak_push = 0;
@@ -111,7 +89,7 @@ TEST(PrescribedMotionRun, PlateFollowsItsSegmentsAndReportsItsDrive) {
   opt.resume = true;
   opt.threads = 2;
   run_case(opt);
-  const auto resumed = csv_rows(part.str() + "/bodies.csv");
+  const auto resumed = test::bodies_csv(part.str());
   ASSERT_FALSE(resumed.empty());
   EXPECT_EQ(resumed.back(), rows.back());
 }

@@ -40,22 +40,7 @@ std::vector<double> body_field(const SnapshotData& s, const char* name, std::siz
   return std::vector<double>(f.v.begin() + b * f.ncomp, f.v.begin() + (b + 1) * f.ncomp);
 }
 
-// bodies.csv as rows of numbers (the name column skipped): time, body, then the rest.
-std::vector<std::vector<double>> bodies_csv(const std::string& out) {
-  std::ifstream in(out + "/bodies.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    int k = 0;
-    for (std::string v; std::getline(ls, v, ','); ++k)
-      if (k != 2) r.push_back(std::stod(v));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using test::bodies_csv;
 
 std::string case_2d(const std::string& name, const std::string& constants,
                     const std::string& materials, const std::string& geometry, const std::string& tail) {
