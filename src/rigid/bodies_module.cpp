@@ -440,6 +440,9 @@ void BodiesModule<D>::restore_state(Simulation<D>& sim, const typename Module<D>
     }
     dem_.contacts.push_back(c);
   }
+  // The driven bodies' state, and their acceleration for the first evaluation, at the
+  // snapshot's time (setup drove them to t = 0).
+  drive(sim.time);
   place_particles(sim);
 }
 

@@ -79,10 +79,10 @@ TEST(PrescribedMotionRun, PlateFollowsItsSegmentsAndReportsItsDrive) {
   EXPECT_GT(peak_push, M * g);
   EXPECT_TRUE(released_moved);
 
-  // Stopped inside the rect segment (0.1 s) and resumed: bitwise the uninterrupted run, since
-  // the prescribed state is a function of time only.
+  // Stopped inside the rot segment (0.2 s, the plate spinning) and resumed: bitwise the
+  // uninterrupted run, since the prescribed state is a function of time only.
   test::ScratchDir part;
-  test::gencase_and_run(xml, part.str(), 0.1, 2);
+  test::gencase_and_run(xml, part.str(), 0.2, 2);
   RunOptions opt;
   opt.outdir = part.str();
   opt.quiet = true;
