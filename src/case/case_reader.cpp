@@ -1,6 +1,6 @@
 // Case format v1 reader: <talus version="1" name dim> with <constants>, <materials>,
-// <geometry>, <domain>, <execution>, <probes>, <output>, <motion>. Every element and attribute is checked;
-// the first problem ends the read with "file:line: <element>: what was expected".
+// <geometry>, <domain>, <execution>, <probes>, <output>, <motion>. Every element and attribute
+// is checked; the first problem ends the read with "file:line: <element>: what was expected".
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -256,7 +256,7 @@ void read_probes(const XmlElem& e, CaseDef& cd) {
   }
 }
 
-// <motion>: one <body name start release> per driven rigid body, each a sequence of <rect>,
+// <motion>: one <body name start after> per driven rigid body, each a sequence of <rect>,
 // <rot> and <table> segments (docs/case-format.md, "Prescribed motion").
 MotionSegment read_segment(const XmlElem& c, int D) {
   MotionSegment s;
