@@ -3,7 +3,7 @@
 rock the soil-rock coupling needs.
 
 A disc of diameter D = 0.2 m (a rough rigid body, its <motion> a constant 10 mm/s along +x)
-moves 40 mm (0.2 D) through soil with c = 10 kPa, E = 10 MPa, the soil of
+moves 40 mm (0.2 D; --travel sets it) through soil with c = 10 kPa, E = 10 MPa, the soil of
 xml_cases/footing_prandtl.xml (hourglass control on), in a no-slip box 8 D long and 5 D high.
 The figure is the drag per unit length over c D, -fx / (c D) from bodies.csv, as the mean over
 each 5 mm of travel; the steady value is the mean over the last 10 mm. For each size n = D/dp
@@ -13,6 +13,7 @@ rough cylinder in a rigid-plastic Tresca soil is about 11.94 c D (Randolph & Hou
 for a smooth one): for reference, the check here is the convergence in n.
 
   bench/disc_drag.py                    (n = 2, 3, 4, 6, 8; about 5 min on 2 cores)
+  bench/disc_drag.py --travel 0.12      (0.6 D of travel, about 15 min)
   bench/disc_drag.py --sizes 4,8 --set hourglass=0
 """
 import argparse
@@ -27,17 +28,17 @@ import footing  # bench/footing.py: the options the soil-body benches share
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 D, C = 0.2, 1.0e4
-SPEED, TRAVEL = 0.01, 0.04  # m/s, m
+SPEED = 0.01  # m/s
 RANDOLPH_HOULSBY_ROUGH = 11.94
 
 
-def make_case(n, soil_set):
+def make_case(n, soil_set, travel):
     dp = D / n
     attrs = {"name": "clay", "rho": "2000", "E": "1e7", "nu": "0.3", "c": "10000", "phi": "0",
              "psi": "0", "plasticity": "bui-rate", "visco": "0.1", "hourglass": "0.2", "k0": "none"}
     attrs.update(dict(soil_set))
     soil = " ".join('%s="%s"' % kv for kv in attrs.items())
-    t = TRAVEL / SPEED
+    t = travel / SPEED
     return f'''<?xml version="1.0" encoding="UTF-8"?>
 <talus version="1" name="disc_drag" dim="2">
   <constants dp="{dp!r}" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 0"/>
@@ -62,10 +63,10 @@ def make_case(n, soil_set):
 '''
 
 
-def drag_per_5mm(bodies_csv):
+def drag_per_5mm(bodies_csv, travel):
     """Mean -fx / (c D) over each 5 mm of travel (ux is the disc's displacement)."""
     rows = list(csv.DictReader(open(bodies_csv)))
-    k_max = int(round(TRAVEL * 1000 / 5))
+    k_max = int(round(travel * 1000 / 5))
     means = []
     for k in range(k_max):
         f = [-float(r["fx"]) / (C * D) for r in rows if 5 * k < 1000 * float(r["ux"]) <= 5 * (k + 1) + 1e-9]
@@ -76,6 +77,7 @@ def drag_per_5mm(bodies_csv):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", default="2,3,4,6,8", help="particles across the disc, D/dp")
+    ap.add_argument("--travel", type=float, default=0.04, help="the disc's travel (m), at 10 mm/s")
     footing.add_run_args(ap)
     args = ap.parse_args()
     soil_set = footing.soil_settings(args)
@@ -85,7 +87,7 @@ def main():
         d = os.path.join(out, "n%d" % n)
         os.makedirs(d, exist_ok=True)
         case = os.path.join(d, "case.xml")
-        open(case, "w").write(make_case(n, soil_set))
+        open(case, "w").write(make_case(n, soil_set, args.travel))
         run = os.path.join(d, "run")
         subprocess.run([args.talus, "gencase", case, run, "--force"], check=True,
                        stdout=subprocess.DEVNULL)
@@ -93,13 +95,14 @@ def main():
         subprocess.run([args.talus, "run", run, "--quiet", "--threads", str(args.threads)],
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         wall = time.time() - t0
-        f = drag_per_5mm(os.path.join(run, "bodies.csv"))
+        f = drag_per_5mm(os.path.join(run, "bodies.csv"), args.travel)
         log = open(os.path.join(run, "run.log")).read()
         m = re.search(r"particle-steps/s = ([0-9.eE+]+)", log)
         rate = "%.2f M" % (float(m.group(1)) / 1e6) if m else "?"
         results.append((n, f, 0.5 * (f[-1] + f[-2]), wall, rate))
     ref = results[-1][2]
-    print("| D/dp | -fx/(c D) per 5 mm of travel | steady (30-40 mm) | against the finest | wall (s) | particle-steps/s |")
+    last = "%.0f-%.0f mm" % (1000 * args.travel - 10, 1000 * args.travel)
+    print("| D/dp | -fx/(c D) per 5 mm of travel | steady (%s) | against the finest | wall (s) | particle-steps/s |" % last)
     print("|---|---|---|---|---|---|")
     for n, f, steady, wall, rate in results:
         print("| %d | %s | %.2f | %+.1f %% | %.0f | %s |" % (

@@ -99,11 +99,12 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/sweep_check.py
             $<TARGET_FILE:talus> slurm)
   set_tests_properties(sweep_slurm_job_array PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
-  # The slope study's quick mode: 27 cases at dp 0.1 to 0.1 s through talus sweep and the figures.
-  # Under the sanitizers the 25 and 45 deg slopes only (6 cases, every figure): the 27 cases took
-  # 155-310 s there, half the sanitized run, and the other 21 differ only in the slope angle.
+  # The slope study's quick mode at dp 0.1 to 0.1 s through talus sweep and the figures: the 25,
+  # 35 and 45 deg slopes with each of the three rock schemes (9 cases, every figure), and under
+  # the sanitizers the 25 and 45 deg slopes (6 cases). The other angles differ only in the
+  # slope's angle; all 27 took 247 s of the release run and 155-310 s under the sanitizers.
   if("rigid" IN_LIST TALUS_MODULES)
-    set(study_quick_args "")
+    set(study_quick_args --angles 25,35,45)
     if(TALUS_SANITIZE)
       set(study_quick_args --angles 25,45)
     endif()

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""The slope study's quick mode (issue "The earth-rock aggregate slope study", item 5): the
-whole pipeline on all 27 cases at dp 0.1 m to t = 0.1 s: tools/study_cases.py --quick,
-`talus sweep` with 2 workers, tools/study_figures.py. Checks that every case finished, that the
-results table has the 27 rows and every figure was written, and one physical property that
-holds already at 0.1 s: in each scheme the slope top (P1) moves more the steeper the slope
-(the elastic response to gravity; the failure itself needs the full study).
+"""The slope study's quick mode: the whole pipeline at dp 0.1 m to t = 0.1 s:
+tools/study_cases.py --quick, `talus sweep` with 2 workers, tools/study_figures.py. Checks that
+every case finished, that the results table has a row per case and every figure was written,
+and one physical property that holds already at 0.1 s: in each scheme the slope top (P1) moves
+more the steeper the slope (the elastic response to gravity; the failure itself needs the full
+study).
 
 --angles A,B,...: only those slope angles, each with the three schemes (3 x the number of angles
-cases). The sanitized (debug) build runs the 25 and 45 deg slopes, 6 cases, which draw every
-figure: the whole 27 under the sanitizers took 155-310 s of CI time, for the same code paths.
+cases); without it all 27 cases. CTest runs 25, 35 and 45 deg in the release build (9 cases)
+and 25 and 45 deg under the sanitizers (6 cases); both draw every figure. The other angles take
+the same code paths: all 27 took 247 s of the release run and 155-310 s under the sanitizers.
 
   study_quick_check.py TALUS_EXE [--keep DIR] [--angles 25,45]
 """
