@@ -4,15 +4,21 @@
 // DualSPHysics uses on the CPU). With `split` = 2 the cells are half the search radius wide and
 // the stencil 5 cells across: 56 candidate lattice sites per particle in 2D instead of 81 for
 // cells as wide as the radius (bench/ measured the gain).
+// A domain periodic along x (core/periodic.hpp) gets a whole number of cells along x, each at
+// least radius / split wide, and its rows wrap: a row's candidate range near the seam is split
+// in two. With at least 2 split + 1 cells along x the stencil's cells are distinct, so no
+// candidate is visited twice; setup refuses shorter periods.
 #pragma once
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/errors.hpp"
 #include "core/particle_set.hpp"
+#include "core/periodic.hpp"
 
 namespace talus {
 
@@ -24,17 +30,28 @@ class CellGrid {
  public:
   // Covers the box [lo, hi] with cells of edge radius / split; for_each_range then visits every
   // particle within `radius` of a point.
-  void setup(const Vec<D>& lo, const Vec<D>& hi, double radius, int split = 1) {
+  void setup(const Vec<D>& lo, const Vec<D>& hi, double radius, int split = 1,
+             const Periodic& periodic = Periodic{}) {
     if (!(radius > 0) || split < 1) throw RunError("cell grid: bad search radius");
     span_ = split;
     const double cell = radius / split;
     lo_ = lo;
     cell_ = cell;
-    inv_cell_ = 1.0 / cell;
+    periodic_ = periodic;
     std::size_t total = 1;
     for (int d = 0; d < D; ++d) {
       const double ext = hi[d] - lo[d];
-      n_[d] = std::max(1, static_cast<int>(std::ceil(ext * inv_cell_)));
+      inv_cell_[d] = 1.0 / cell;
+      n_[d] = std::max(1, static_cast<int>(std::ceil(ext * inv_cell_[d])));
+      if (d == 0 && periodic.on) {
+        // Whole cells along the period, none narrower than radius / split.
+        n_[0] = static_cast<int>(std::floor(ext / cell * (1 + 1e-12)));
+        if (n_[0] < 2 * split + 1)
+          throw RunError("cell grid: the period along x, " + std::to_string(ext) +
+                         " m, is shorter than the minimum " + std::to_string((2.0 + 1.0 / split) * radius) +
+                         " m (twice the search radius " + std::to_string(radius) + " m plus one cell)");
+        inv_cell_[0] = n_[0] / ext;
+      }
       total *= static_cast<std::size_t>(n_[d]);
     }
     if (total > (std::size_t{1} << 31)) throw RunError("cell grid: too many cells for the domain");
@@ -44,10 +61,11 @@ class CellGrid {
   int cells_along(int d) const { return n_[d]; }
   std::size_t num_cells() const { return start_.size() - 1; }
   double cell_size() const { return cell_; }
+  const Periodic& periodic() const { return periodic_; }
 
   // Integer cell coordinate along d, clamped into the grid.
   int coord(double x, int d) const {
-    const int c = static_cast<int>(std::floor((x - lo_[d]) * inv_cell_));
+    const int c = static_cast<int>(std::floor((x - lo_[d]) * inv_cell_[d]));
     return std::clamp(c, 0, n_[d] - 1);
   }
   std::uint32_t cell_of(const Vec<D>& x) const {
@@ -79,26 +97,42 @@ class CellGrid {
     int c[D];
     for (int d = 0; d < D; ++d) c[d] = coord(x[d], d);
     const int s = span_;
-    const int x0 = std::max(c[0] - s, 0), x1 = std::min(c[0] + s, n_[0] - 1);
-    if constexpr (D == 2) {
-      for (int y = std::max(c[1] - s, 0); y <= std::min(c[1] + s, n_[1] - 1); ++y) {
-        const std::size_t row = static_cast<std::size_t>(y) * n_[0];
-        const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-        if (b < e) f(b, e);
+    // The row's cells x0..x1 and, across a periodic seam, a second run w0..w1 (w0 > w1: none).
+    int x0 = c[0] - s, x1 = c[0] + s, w0 = 1, w1 = 0;
+    if (periodic_.on) {
+      if (x0 < 0) {
+        w0 = x0 + n_[0];
+        w1 = n_[0] - 1;
+      } else if (x1 > n_[0] - 1) {
+        w0 = 0;
+        w1 = x1 - n_[0];
       }
+    }
+    x0 = std::max(x0, 0);
+    x1 = std::min(x1, n_[0] - 1);
+    auto row_ranges = [&](std::size_t row) {
+      const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
+      if (b < e) f(b, e);
+      if (w0 <= w1) {
+        const std::uint32_t wb = start_[row + w0], we = start_[row + w1 + 1];
+        if (wb < we) f(wb, we);
+      }
+    };
+    if constexpr (D == 2) {
+      for (int y = std::max(c[1] - s, 0); y <= std::min(c[1] + s, n_[1] - 1); ++y)
+        row_ranges(static_cast<std::size_t>(y) * n_[0]);
     } else {
       for (int z = std::max(c[2] - s, 0); z <= std::min(c[2] + s, n_[2] - 1); ++z)
-        for (int y = std::max(c[1] - s, 0); y <= std::min(c[1] + s, n_[1] - 1); ++y) {
-          const std::size_t row = (static_cast<std::size_t>(z) * n_[1] + y) * n_[0];
-          const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-          if (b < e) f(b, e);
-        }
+        for (int y = std::max(c[1] - s, 0); y <= std::min(c[1] + s, n_[1] - 1); ++y)
+          row_ranges((static_cast<std::size_t>(z) * n_[1] + y) * n_[0]);
     }
   }
 
  private:
   Vec<D> lo_ = Vec<D>::Zero();
-  double cell_ = 1, inv_cell_ = 1;
+  double cell_ = 1;
+  std::array<double, D> inv_cell_{};
+  Periodic periodic_;
   int span_ = 1;
   std::array<int, D> n_{};
   std::vector<std::uint32_t> start_, fill_, cell_id_, order_;

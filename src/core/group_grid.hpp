@@ -17,9 +17,9 @@ class GroupGrid {
  public:
   static constexpr double kSkinOverH = 0.2;
 
-  void setup(const Vec<D>& lo, const Vec<D>& hi, double h) {
+  void setup(const Vec<D>& lo, const Vec<D>& hi, double h, const Periodic& periodic = Periodic{}) {
     skin_ = kSkinOverH * h;
-    grid_.setup(lo, hi, 2.0 * h + skin_, kCellSplit);
+    grid_.setup(lo, hi, 2.0 * h + skin_, kCellSplit, periodic);
     sorted_ = false;
   }
   // Re-sorts `set` when needed (also after particles were removed or added).

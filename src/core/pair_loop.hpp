@@ -20,10 +20,11 @@ namespace talus {
 
 // Calls init(t) once per thread t, then body(t, i, nb, nb_r2, count) for every particle i,
 // where nb[0..count) are the neighbours j > i with |x_i - x_j|^2 < r2max and nb_r2 their
-// squared distances.
+// squared distances (x_i - x_j by the grid's minimum image, core/periodic.hpp).
 template <int D, class Init, class Body>
 void for_each_half_pair(const CellGrid<D>& grid, const Vec<D>* x, std::size_t n, double r2max,
                         int threads, Init&& init, Body&& body) {
+  const Periodic per = grid.periodic();
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -44,11 +45,21 @@ void for_each_half_pair(const CellGrid<D>& grid, const Vec<D>* x, std::size_t n,
         }
         std::uint32_t* out = nb.data();
         double* out_r2 = nb_r2.data();
-        for (std::uint32_t j = b; j < e; ++j) {
-          const double r2 = (xi - x[j]).squaredNorm();
-          out[cnt] = j;
-          out_r2[cnt] = r2;
-          cnt += static_cast<std::uint32_t>(r2 < r2max);
+        // The periodic flag is tested once per range, so the plain loop stays as it was.
+        if (!per.on) {
+          for (std::uint32_t j = b; j < e; ++j) {
+            const double r2 = (xi - x[j]).squaredNorm();
+            out[cnt] = j;
+            out_r2[cnt] = r2;
+            cnt += static_cast<std::uint32_t>(r2 < r2max);
+          }
+        } else {
+          for (std::uint32_t j = b; j < e; ++j) {
+            const double r2 = per.delta(xi, x[j]).squaredNorm();
+            out[cnt] = j;
+            out_r2[cnt] = r2;
+            cnt += static_cast<std::uint32_t>(r2 < r2max);
+          }
         }
       });
       body(t, i, nb.data(), nb_r2.data(), cnt);
