@@ -36,11 +36,12 @@ struct PointSample {
 
 // `ranges(x, f)` calls f(begin, end) for index ranges that hold every particle within the
 // kernel support of x: a CellGrid's for_each_range (the set sorted by that grid), or
-// all_particles() for a brute-force pass. `press` may be null (then p stays NaN).
+// all_particles() for a brute-force pass. `press` may be null (then p stays NaN). `per`: the
+// domain's periodicity (core/periodic.hpp), so that a point near the seam sees both sides.
 template <int D, class K, class Ranges>
 PointSample<D> shepard_sample(const ParticleSet<D>& g, const Ranges& ranges, const K& kernel,
                               const Vec<D>& x, const std::vector<double>* press,
-                              double kclimit = 0.5) {
+                              double kclimit = 0.5, const Periodic& per = Periodic{}) {
   const auto& pos = g.pos();
   const auto& vel = g.vel();
   const auto& rho = g.rho();
@@ -50,7 +51,7 @@ PointSample<D> shepard_sample(const ParticleSet<D>& g, const Ranges& ranges, con
   Vec<D> sv = Vec<D>::Zero();
   ranges(x, [&](std::uint32_t b, std::uint32_t e) {
     for (std::uint32_t j = b; j < e; ++j) {
-      const double r2 = (x - pos[j]).squaredNorm();
+      const double r2 = per.delta(x, pos[j]).squaredNorm();  // minimum image if periodic
       if (r2 >= r2max) continue;
       const double wv = kernel.W(std::sqrt(r2)) * mass[j] / rho[j];
       ws += wv;

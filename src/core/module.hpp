@@ -70,6 +70,10 @@ class Module {
   virtual std::string series_rows(std::size_t, const Simulation<D>&) const { return ""; }
   // Figures for the end of run.log (after the run's own).
   virtual void log_summary(std::ostream&) const {}
+  // The core moved particle i of group() by `shift` along x across a periodic seam (after the
+  // step's correct): a module that keeps positions of its own (a reference position for the
+  // displacement) shifts them too.
+  virtual void wrapped(std::size_t /*i*/, double /*shift*/) {}
   // Makes the next neighbours() rebuild its grid from scratch. The driver calls it at every
   // snapshot, so that a resumed run and an uninterrupted one sort at the same steps.
   virtual void reset_neighbours() {}

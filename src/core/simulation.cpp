@@ -14,7 +14,7 @@ namespace talus {
 
 template <int D>
 Simulation<D>::Simulation(const Constants& c, std::vector<MaterialDef> mats, const Execution& ex,
-                          const Vec<D>& lo_, const Vec<D>& hi_)
+                          const Vec<D>& lo_, const Vec<D>& hi_, bool periodic_x)
     : constants(c),
       materials(std::move(mats)),
       exec(ex),
@@ -32,13 +32,19 @@ Simulation<D>::Simulation(const Constants& c, std::vector<MaterialDef> mats, con
       solid_acc(solids.template add<Vec<D>>("acc", true)),
       solid_surface(solids.template add<double>("surface", true)) {
   noslip_of_mat.assign(materials.size(), 1);
+  if (periodic_x) periodic = Periodic::along_x(lo[0], hi[0]);
 }
 
 template <int D>
 void Simulation<D>::setup(bool fresh) {
   // Fixed walls need no skin; moving bodies get the continuum groups' 0.2 h (GroupGrid).
   solid_skin_ = solids_move() ? 0.2 * h : 0.0;
-  solid_grid.setup(lo, hi, 2.0 * h + solid_skin_, kCellSplit);
+  solid_grid.setup(lo, hi, 2.0 * h + solid_skin_, kCellSplit, periodic);
+  // A case may put a particle on the seam's far side (x = hi): it belongs at x = lo.
+  if (periodic.on) {
+    for (auto& x : solids.pos()) periodic.wrap(x);
+    wrap_all();
+  }
   sort_solids();
   for (auto& m : modules) m->setup(*this, fresh);
 }
@@ -169,8 +175,24 @@ void Simulation<D>::check_finite() const {
   }
 }
 
+// Periodic x: continuum particles that left through x = lo or x = hi re-enter on the other
+// side; the module hears of each (Module::wrapped) to shift positions it keeps itself.
+template <int D>
+void Simulation<D>::wrap_all() {
+  for (auto& m : modules) {
+    ParticleSet<D>* g = m->group();
+    if (!g) continue;
+    auto& x = g->pos();
+    for (std::size_t i = 0; i < g->size(); ++i) {
+      const double s = periodic.wrap(x[i]);
+      if (s != 0) m->wrapped(i, s);
+    }
+  }
+}
+
 template <int D>
 void Simulation<D>::remove_outside() {
+  if (periodic.on) wrap_all();
   for (auto& m : modules) {
     ParticleSet<D>* g = m->group();
     if (!g) continue;
@@ -178,7 +200,10 @@ void Simulation<D>::remove_outside() {
     std::vector<std::uint8_t> keep(g->size(), 1);
     std::size_t out = 0;
     for (std::size_t i = 0; i < g->size(); ++i) {
-      const bool inside = (x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all();
+      // Periodic x: wrap_all has put every particle inside along x (up to round-off at the
+      // seam, which must not remove it), so only the other axes count.
+      bool inside = true;
+      for (int d = periodic.on ? 1 : 0; d < D; ++d) inside = inside && x[i][d] >= lo[d] && x[i][d] <= hi[d];
       if (!inside) {
         keep[i] = 0;
         ++out;

@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "core/module.hpp"
 #include "core/particle_set.hpp"
+#include "core/periodic.hpp"
 #include "core/rigid_body_def.hpp"
 #include "core/vec.hpp"
 
@@ -42,7 +43,7 @@ template <int D>
 class Simulation {
  public:
   Simulation(const Constants& c, std::vector<MaterialDef> materials, const Execution& ex,
-             const Vec<D>& lo, const Vec<D>& hi);
+             const Vec<D>& lo, const Vec<D>& hi, bool periodic_x = false);
 
   // --- configuration (read-only for modules) ---
   Constants constants;
@@ -50,7 +51,11 @@ class Simulation {
   Execution exec;
   Vec<D> gravity;
   double dp, h;
-  Vec<D> lo, hi;  // particles outside [lo, hi] are removed
+  Vec<D> lo, hi;  // particles outside [lo, hi] are removed (along x wrapped, if periodic)
+  // A domain periodic along x (<domain periodic="x">): continuum particles that leave through
+  // x = hi re-enter at x = lo and back, and every pair displacement takes the minimum image
+  // (periodic.delta). The grids carry a copy.
+  Periodic periodic;
 
   // --- solid particles, with the values continuum modules extrapolate onto them ---
   ParticleSet<D> solids{"solid"};
@@ -115,6 +120,7 @@ class Simulation {
   void sort_solids();
   double choose_dt() const;
   void remove_outside();
+  void wrap_all();
   void check_finite() const;
   double solid_skin_ = 0, solid_drift_ = 0;
   bool solid_sorted_ = false;

@@ -98,8 +98,8 @@ std::string ProbeSet<D>::sample(Simulation<D>& sim) {
         const Vec<D> x = d.pos.head<D>();
         const PointSample<D> s =
             sim.constants.kernel == KernelKind::CubicSpline
-                ? shepard_sample<D>(*g, all_particles<D>(*g), CubicSpline<D>(sim.h), x, press)
-                : shepard_sample<D>(*g, all_particles<D>(*g), WendlandC2<D>(sim.h), x, press);
+                ? shepard_sample<D>(*g, all_particles<D>(*g), CubicSpline<D>(sim.h), x, press, 0.5, sim.periodic)
+                : shepard_sample<D>(*g, all_particles<D>(*g), WendlandC2<D>(sim.h), x, press, 0.5, sim.periodic);
         if (s.kernel_sum > best.kernel_sum) best = s;
       }
       for (const auto& v : d.vars) {
