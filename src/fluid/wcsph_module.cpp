@@ -71,7 +71,7 @@ void WcsphModule<D>::setup(Simulation<D>& sim, bool fresh) {
     for (std::size_t i = 0; i < x.size(); ++i)
       rho[i] = eos_.density(p_.rho0 * gmag * (top - x[i].dot(up)));
   }
-  grid_.setup(sim.lo, sim.hi, sim.h);
+  grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
 }
 
 template <int D>
@@ -128,6 +128,7 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
+  const Periodic per = sim.periodic;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -135,7 +136,7 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
     Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero();
     grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t f = b; f < e; ++f) {
-        const Vec<D> dx = xw - xf[f];
+        const Vec<D> dx = per.delta(xw, xf[f]);
         const double r2 = dx.squaredNorm();
         if (r2 >= r2max) continue;
         const double W = kernel.W(std::sqrt(r2));
@@ -205,6 +206,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   // Each fluid pair once (core/pair_loop.hpp): the momentum and continuity terms are
   // antisymmetric in i, j up to the masses, so the pair's reaction goes to j.
   const int nt = omp_get_max_threads();
+  const Periodic per = sim.periodic;
   acc_t_.prepare(nt);
   sca_t_.prepare(nt);
   const bool reactions = sim.solid_force_needed;
@@ -227,7 +229,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
       for (std::uint32_t k = 0; k < cnt; ++k) {
         const std::uint32_t j = nb[k];
         const double r2 = nb_r2[k];
-        const Vec<D> dx = xi - x[j];
+        const Vec<D> dx = per.delta(xi, x[j]);
         const double F = kernel.F(std::sqrt(r2));
         const double vdx = (vi - v[j]).dot(dx);
         const double rhoj = rho[j], mj = mass[j];
@@ -254,7 +256,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
 
       sim.solid_grid.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
         for (std::uint32_t j = b; j < e; ++j) {
-          const Vec<D> dx = xi - xs[j];
+          const Vec<D> dx = per.delta(xi, xs[j]);
           const double r2 = dx.squaredNorm();
           if (r2 >= r2max) continue;
           const double F = kernel.F(std::sqrt(r2));

@@ -101,7 +101,8 @@ void BodiesModule<D>::setup(Simulation<D>& sim, bool) {
     if (b < 0) continue;
     if (static_cast<std::size_t>(b) >= nb) throw RunError("rigid/bodies: solid particle with a bad body index");
     const rigid::Mat<D> Rt = rigid::rotation_matrix(body_[b].orientation).transpose();
-    (*offset_)[j] = Rt * (s.pos()[j] - body_[b].x);
+    // Lever arms by the minimum image: a body may straddle a periodic seam.
+    (*offset_)[j] = Rt * sim.periodic.delta(s.pos()[j], body_[b].x);
     (*normal_b_)[j] = Rt * sim.solid_normal[j];
   }
   sim.solid_force_needed = true;
@@ -257,8 +258,9 @@ void BodiesModule<D>::place_particles(Simulation<D>& sim) {
     if (b < 0) continue;
     const RigidBody<D>& B = body_[b];
     const Vec<D> r = R[b] * (*offset_)[j];
-    const Vec<D> x = B.x + r;
-    moved2 = std::max(moved2, (x - s.pos()[j]).squaredNorm());
+    Vec<D> x = B.x + r;
+    sim.periodic.wrap(x);  // a body across a periodic seam has particles on both sides
+    moved2 = std::max(moved2, sim.periodic.delta(x, s.pos()[j]).squaredNorm());
     s.pos()[j] = x;
     s.vel()[j] = rigid::point_velocity(B, r);
     sim.solid_normal[j] = R[b] * (*normal_b_)[j];
@@ -281,7 +283,7 @@ void BodiesModule<D>::rates(Simulation<D>& sim) {
     if (b < 0) continue;
     const Vec<D>& f = sim.solid_force[j];
     load_[b].force += f;
-    load_[b].torque += cross(Vec<D>(s.pos()[j] - body_[b].x), f);
+    load_[b].torque += cross(Vec<D>(sim.periodic.delta(s.pos()[j], body_[b].x)), f);
   }
 }
 
@@ -329,6 +331,11 @@ void BodiesModule<D>::correct(Simulation<D>& sim, double dt) {
     integrate_with_contacts(sim.time, dt, true);
   }
   drive(sim.time + dt);
+  // Periodic x: a free body's centre re-enters on the other side; the reference of its
+  // displacement in bodies.csv moves with it. A prescribed centre stays where its motion puts
+  // it (its particles wrap).
+  for (std::size_t b = 0; b < body_.size(); ++b)
+    if (!(motion_[b] && kin_[b].driven)) x0_[b][0] += sim.periodic.wrap(body_[b].x);
   check_bodies(sim);
   place_particles(sim);
 }
@@ -342,7 +349,8 @@ void BodiesModule<D>::check_bodies(const Simulation<D>& sim) const {
       finite = finite && std::isfinite(B.orientation) && std::isfinite(B.omega);
     else
       finite = finite && B.orientation.coeffs().allFinite() && B.omega.allFinite();
-    const bool outside = (B.x.array() < sim.lo.array()).any() || (B.x.array() > sim.hi.array()).any();
+    bool outside = false;  // along a periodic x the centre wraps instead
+    for (int a = sim.periodic.on ? 1 : 0; a < D; ++a) outside = outside || B.x[a] < sim.lo[a] || B.x[a] > sim.hi[a];
     if (finite && !outside) continue;  // the message is built only for a failure (every step, every body)
     std::ostringstream os;
     os << "t=" << sim.time << " s, step " << sim.step << ": rigid body '" << def_[b].name << "' ";

@@ -148,17 +148,19 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     std::fill(stress_.begin(), stress_.end(), Sym3{});
     if (p_.k0_mode != K0Mode::None) set_geostatic_stress(sim);
   }
-  grid_.setup(sim.lo, sim.hi, sim.h);
+  grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
 }
 
-// sigma_v = -rho0 |g| (z_top - z) below the top of each lattice column of soil (+ dp/2), and
-// sigma_h = K0 sigma_v in the other directions (plane strain: sigma_zz too). Gravity must be
-// along the last axis. A state outside the cone is counted (the first step returns it).
+// sigma_v = rho0 g_v d at the depth d = z_top + dp/2 - z below the top of each lattice column
+// of soil, and sigma_h = K0 sigma_v in the other directions (plane strain: sigma_zz too). A
+// gravity tilted off the vertical axis adds the shear sigma_av = rho0 g_a d (a = x, y): the
+// exact equilibrium of a layer with a level top, d sigma_av / dz + rho0 g_a = 0 with no traction
+// at the top (an infinite slope with the axes along it). A state outside the cone is counted
+// (the first step returns it).
 template <int D>
 void SoilModule<D>::set_geostatic_stress(const Simulation<D>& sim) {
-  // parse_soil has checked that gravity, if any, points down the vertical axis.
-  const double gmag = sim.gravity.norm();
-  if (gmag == 0) return;
+  // parse_soil has checked that gravity, if any, has a downward vertical component.
+  if (sim.gravity.norm() == 0) return;
   const auto& x = g_.pos();
   auto column = [&](const Vec<D>& xi) {
     long key = static_cast<long>(std::floor(xi[0] / sim.dp));
@@ -173,9 +175,10 @@ void SoilModule<D>::set_geostatic_stress(const Simulation<D>& sim) {
   outside_cone_at_start_ = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double depth = top[column(x[i])] + 0.5 * sim.dp - x[i][D - 1];
-    const double sv = -p_.rho * gmag * depth, sh = p_.k0 * sv;
+    const double sv = p_.rho * sim.gravity[D - 1] * depth, sh = p_.k0 * sv;
     Sym3 s{{sh, sh, sh, 0, 0, 0}};
     s.c[D - 1] = sv;
+    for (int a = 0; a < D - 1; ++a) s.c[kSymIndex[a][D - 1]] = p_.rho * sim.gravity[a] * depth;
     stress_[i] = s;
     if (soil::yield_f(s, dp_) > 1e-12 * (dp_.k_c + std::abs(s.trace()))) ++outside_cone_at_start_;
   }
@@ -281,6 +284,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
+  const Periodic per = sim.periodic;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -289,7 +293,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
     Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero();
     grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t f = b; f < e; ++f) {
-        const Vec<D> dx = xw - x[f];
+        const Vec<D> dx = per.delta(xw, x[f]);
         const double r2 = dx.squaredNorm();
         if (r2 >= r2max) continue;
         const double W = kernel.W(std::sqrt(r2));
@@ -359,6 +363,7 @@ void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const double vol_w = std::pow(sim.dp, D);
   const int nt = omp_get_max_threads();
+  const Periodic per = sim.periodic;
   m_t_.prepare(nt);
   ms_t_.prepare(nt);
   // -F dx (x) dx = grad_i W_ij (x) (x_j - x_i) with grad_i W_ij = F (x_i - x_j); the same
@@ -378,14 +383,14 @@ void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel) {
         Mat Mi{};
         for (std::uint32_t k = 0; k < cnt; ++k) {
           const std::uint32_t j = nb[k];
-          const Vec<D> dx = x[i] - x[j];
+          const Vec<D> dx = per.delta(x[i], x[j]);
           const double F = kernel.F(std::sqrt(nb_r2[k]));
           outer(F, dx, Mi, vol[j]);
           outer(F, dx, Mt[j], vol[i]);
         }
         sim.solid_grid.for_each_range(x[i], [&](std::uint32_t b, std::uint32_t e) {
           for (std::uint32_t j = b; j < e; ++j) {
-            const Vec<D> dx = x[i] - xs[j];
+            const Vec<D> dx = per.delta(x[i], xs[j]);
             const double r2 = dx.squaredNorm();
             if (r2 >= r2max) continue;
             const double F = kernel.F(std::sqrt(r2));
@@ -549,6 +554,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   const SymR* artr = art;
 #endif
   const Real h_r = static_cast<Real>(h), eta2_r = static_cast<Real>(eta2);
+  const Periodic per = sim.periodic;
   const Real alpha_cp_r = static_cast<Real>(-alpha * cp_), beta_r = static_cast<Real>(beta);
 
   for_each_half_pair<D>(
@@ -592,7 +598,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
           Real gW[D], dv[D];
           Real vdx = 0;
           for (int a = 0; a < D; ++a) {
-            const Real dxa = xri[a] - xj[a];
+            // x_i - x_j by the minimum image along x (core/periodic.hpp).
+            const Real dxa = a == 0 ? per.image(xri[0] - xj[0]) : xri[a] - xj[a];
             gW[a] = F * dxa;
             dv[a] = vri[a] - vj[a];
             vdx += dv[a] * dxa;
@@ -646,6 +653,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
             // Hourglass control (soil/hourglass.hpp), in double.
             double vij[D], xij[D], e[D];
             for (int a = 0; a < D; ++a) vij[a] = vi[a] - v[j][a], xij[a] = xi[a] - x[j][a];
+            xij[0] = per.image(xij[0]);
             // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends.
             const double Fd = static_cast<double>(F);
             Mat& Mj = hgm_t_.per_thread[t][j];
@@ -695,7 +703,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
         // Walls: pair terms with the extrapolated stress; their density and mass are the soil's.
         sim.solid_grid.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
           for (std::uint32_t j = b; j < e; ++j) {
-            const Vec<D> dx = xi - xs[j];
+            const Vec<D> dx = per.delta(xi, xs[j]);
             const double r2 = dx.squaredNorm();
             if (r2 >= r2max) continue;
             const double r = std::sqrt(r2);

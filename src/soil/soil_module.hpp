@@ -42,6 +42,9 @@ class SoilModule final : public Module<D> {
   void correct(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
   void reset_neighbours() override { grid_.invalidate(); }
+  // Across a periodic seam the reference position moves with the particle, so that disp stays
+  // the distance travelled.
+  void wrapped(std::size_t i, double shift) override { pos0_[i][0] += shift; }
   // With hourglass control, also the velocity gradient it reads from the last rates (grad_v),
   // so that a resumed run goes on exactly as the uninterrupted one.
   std::vector<std::string> output_columns() const override {

@@ -75,12 +75,13 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
     e.fail("attribute 'k0': expected jaky, none or a number, got \"" + k0 + "\"");
   }
   // The geostatic start and the lithostatic part of the stress diffusion measure depth along
-  // the vertical axis (y in 2D, z in 3D), with gravity pointing down it.
+  // the vertical axis (y in 2D, z in 3D). The start needs gravity with a downward vertical
+  // component (a tilted gravity gives a layer's shear too); the diffusion needs it vertical.
   const int D = cst.dim;
   bool vertical_down = cst.gravity[D - 1] < 0;
   for (int a = 0; a < D - 1; ++a) vertical_down = vertical_down && cst.gravity[a] == 0;
-  if (p.k0_mode != K0Mode::None && !vertical_down && cst.gravity.norm() > 0)
-    e.fail("a K0 initial stress needs gravity along -" + std::string(D == 2 ? "y" : "z") +
+  if (p.k0_mode != K0Mode::None && !(cst.gravity[D - 1] < 0) && cst.gravity.norm() > 0)
+    e.fail("a K0 initial stress needs gravity with a component along -" + std::string(D == 2 ? "y" : "z") +
            "; use k0=\"none\"");
   // Without gravity there is no lithostatic part to remove.
   if (p.stress_diffusion > 0 && !vertical_down && cst.gravity.norm() > 0)
