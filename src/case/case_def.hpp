@@ -68,6 +68,7 @@ struct CaseDef {
   std::string geometry_where;  // the <geometry> element, for errors about the whole fill
   bool domain_given = false;
   Eigen::Vector3d domain_lo{0, 0, 0}, domain_hi{0, 0, 0};
+  bool periodic_x = false;  // <domain periodic="x">: the x extent is a period
   Execution execution;
   std::vector<ProbeDef> probes;
   std::vector<BodyMotion> motions;  // <motion>: prescribed motions of rigid bodies

@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -20,6 +21,12 @@ namespace talus {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 Eigen::Vector3d to3(const std::vector<double>& v) {
   Eigen::Vector3d out = Eigen::Vector3d::Zero();
@@ -401,6 +408,23 @@ CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
     cd.domain_hi = to3(d->vec("max", D));
     for (int k = 0; k < D; ++k)
       if (!(cd.domain_hi[k] > cd.domain_lo[k])) d->fail("'max' must exceed 'min' along every axis");
+    if (d->has("periodic")) {
+      const std::string axes = d->str("periodic");
+      if (axes != "x") d->fail("'periodic' must be \"x\" (the only periodic axis so far), not \"" + axes + "\"");
+      cd.periodic_x = true;
+      // The period must hold the neighbour grid's stencil without a cell twice (core/cell_grid.hpp):
+      // 2.5 search radii of 2.2 h (2 h and the 0.2 h skin), and a whole number of dp so that the
+      // lattice meets itself across the seam at the spacing dp.
+      const double L = cd.domain_hi[0] - cd.domain_lo[0], dp = cd.constants.dp;
+      const double min_period = 2.5 * 2.2 * cd.constants.h();
+      if (L < min_period)
+        d->fail("periodic x needs a period max.x - min.x of at least 5.5 h = " + fmt(min_period) +
+                " m (twice the neighbour search radius 2.2 h plus one cell), not " + fmt(L) + " m");
+      const double cells = L / dp;
+      if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+        d->fail("periodic x needs a period max.x - min.x that is a whole number of dp = " + fmt(dp) +
+                " m (the lattice must meet itself across the seam), not " + fmt(L) + " m");
+    }
     d->only_children({});
     d->finish();
   }

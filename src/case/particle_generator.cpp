@@ -343,7 +343,9 @@ GeneratedParticles generate_particles(const CaseDef& cd) {
           } else {
             if (cd.domain_given) {
               for (int a = 0; a < D; ++a)
-                if (p[a] < cd.domain_lo[a] || p[a] > cd.domain_hi[a])
+                // Periodic x: x = max is x = min, so a point there would double one at min.
+                if (p[a] < cd.domain_lo[a] || p[a] > cd.domain_hi[a] ||
+                    (a == 0 && cd.periodic_x && p[a] >= cd.domain_hi[a] - eps))
                   throw InputError(g.where + ": the shape puts particles outside the <domain> (at " +
                                    fmt(p[0]) + ", " + fmt(p[1]) +
                                    (D == 3 ? ", " + fmt(p[2]) : std::string()) + ")");

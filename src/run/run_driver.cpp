@@ -125,7 +125,9 @@ void log_config(std::ostream& log, const Simulation<D>& sim, const LoadedCase& l
       << "threads = " << threads << "\n"
       << "particles = " << sim.num_particles() << " (continuum " << sim.num_continuum()
       << ", solid " << sim.solids.size() << ")\n"
-      << "domain = [" << sim.lo.transpose() << "] to [" << sim.hi.transpose() << "] m\n"
+      << "domain = [" << sim.lo.transpose() << "] to [" << sim.hi.transpose() << "] m"
+      << (sim.periodic.on ? ", periodic along x (period " + std::to_string(sim.periodic.L) + " m)" : std::string())
+      << "\n"
       << "dp = " << c.dp << " m, hdp = " << c.hdp << ", h = " << c.h() << " m, kernel = "
       << kernel_name(c.kernel) << " (support 2h)\n"
       << "gravity = [" << sim.gravity.transpose() << "] m/s^2\n"
@@ -199,7 +201,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
   Execution ex = cd.execution;
   if (opt.tmax > 0) ex.tmax = opt.tmax;
   Simulation<D> sim(cd.constants, cd.materials, ex, lc.parts.domain_lo.head<D>(),
-                    lc.parts.domain_hi.head<D>());
+                    lc.parts.domain_hi.head<D>(), cd.periodic_x);
   load_particles(sim, lc);
   if (sim.modules.empty())
     throw InputError(cd.file + ": the case has no continuum particles (fluid or soil) to simulate");

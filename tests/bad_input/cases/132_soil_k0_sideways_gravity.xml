@@ -1,4 +1,4 @@
-<!-- expect: <soil>: a K0 initial stress needs gravity along -y -->
+<!-- expect: <soil>: a K0 initial stress needs gravity with a component along -y -->
 <!-- expect-line: 7 -->
 <!-- K0 start with sideways gravity -->
 <talus version="1" name="base" dim="2">
