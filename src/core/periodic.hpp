@@ -1,8 +1,9 @@
 // A domain periodic along x: the x extent L = hi.x - lo.x is the period. Every pair
 // displacement the physics uses goes through Periodic::delta (or image for one x component),
 // which applies the minimum image; a particle that leaves through x = hi re-enters at x = lo
-// (wrap). Non-periodic domains take one branch on a constant flag, which the CPU predicts
-// perfectly (bench: tcase1 at dp 4 mm, docs/performance.md).
+// (wrap). The hot pair loops are compiled twice (with_periodic): with Periodic, and with
+// NotPeriodic, whose image is the identity at compile time, so a case that is not periodic pays
+// nothing per pair (bench/periodic_overhead.py).
 #pragma once
 #include <cmath>
 
@@ -53,5 +54,23 @@ struct Periodic {
     return s;
   }
 };
+
+// The non-periodic stand-in for Periodic, whose flag is a compile-time false: pair loops are
+// instantiated for both (with_periodic), so a case that is not periodic runs the plain x_i - x_j
+// with no test at all.
+struct NotPeriodic {
+  static constexpr bool on = false;
+  template <class T>
+  T image(T dx) const { return dx; }
+  template <class V>
+  V delta(const V& xi, const V& xj) const { return xi - xj; }
+};
+
+// Calls f(p) if p is on, else f(NotPeriodic{}).
+template <class F>
+decltype(auto) with_periodic(const Periodic& p, F&& f) {
+  if (p.on) return f(p);
+  return f(NotPeriodic{});
+}
 
 }  // namespace talus

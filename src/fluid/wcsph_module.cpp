@@ -104,15 +104,17 @@ void WcsphModule<D>::neighbours(Simulation<D>&) {
 
 template <int D>
 void WcsphModule<D>::prepare(Simulation<D>& sim) {
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { extrapolate_walls(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic, [&](const auto& per) { extrapolate_walls(sim, k, per); });
+  });
 }
 
 // Adami et al. 2012, Eq. 27: p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf
 // and Eq. 22 for the no-slip velocity v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. Fixed walls
 // have a_w = 0. The wall density follows from the EOS so that the pair terms stay symmetric.
 template <int D>
-template <class K>
-void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per) {
   ParticleSet<D>& s = sim.solids;
   const std::size_t ns = s.size();
   const Vec<D>* xs = s.pos().data();
@@ -128,7 +130,6 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
-  const Periodic per = sim.periodic;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -165,12 +166,14 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
 
 template <int D>
 void WcsphModule<D>::rates(Simulation<D>& sim) {
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { rates_with(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic, [&](const auto& per) { rates_with(sim, k, per); });
+  });
 }
 
 template <int D>
-template <class K>
-void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
   const std::size_t n = g_.size();
   const Vec<D>* x = g_.pos().data();
   const Vec<D>* v = g_.vel().data();
@@ -206,7 +209,6 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   // Each fluid pair once (core/pair_loop.hpp): the momentum and continuity terms are
   // antisymmetric in i, j up to the masses, so the pair's reaction goes to j.
   const int nt = omp_get_max_threads();
-  const Periodic per = sim.periodic;
   acc_t_.prepare(nt);
   sca_t_.prepare(nt);
   const bool reactions = sim.solid_force_needed;

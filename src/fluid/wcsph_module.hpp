@@ -42,10 +42,11 @@ class WcsphModule final : public Module<D> {
   const TaitEos& eos() const { return eos_; }
 
  private:
-  template <class K>
-  void extrapolate_walls(Simulation<D>& sim, const K& kernel);
-  template <class K>
-  void rates_with(Simulation<D>& sim, const K& kernel);
+  // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
+  template <class K, class P>
+  void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
+  template <class K, class P>
+  void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
 
   ParticleSet<D> g_{"fluid"};
   GroupGrid<D> grid_;

@@ -256,7 +256,9 @@ void SoilModule<D>::neighbours(Simulation<D>&) {
 
 template <int D>
 void SoilModule<D>::prepare(Simulation<D>& sim) {
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { extrapolate_walls(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic, [&](const auto& per) { extrapolate_walls(sim, k, per); });
+  });
 }
 
 // Adami et al. 2012, Eq. 27, for the stress tensor: sigma_w = sum_s sigma_s W / sum_s W with the
@@ -264,8 +266,8 @@ void SoilModule<D>::prepare(Simulation<D>& sim) {
 // no-slip velocity v~_w = 2 v_w - sum_s v_s W / sum_s W (Eq. 22). a_w: Simulation::solid_acc
 // (0 for fixed walls, the rigid-body point acceleration for rocks).
 template <int D>
-template <class K>
-void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per) {
   ParticleSet<D>& s = sim.solids;
   const std::size_t ns = s.size();
   const Vec<D>* xs = s.pos().data();
@@ -284,7 +286,6 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
-  const Periodic per = sim.periodic;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
@@ -339,8 +340,10 @@ template <int D>
 void SoilModule<D>::rates(Simulation<D>& sim) {
   select_strength(sim.time);
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
-    if (p_.gradient_correction) correction_with(sim, k);
-    rates_with(sim, k);
+    with_periodic(sim.periodic, [&](const auto& per) {
+      if (p_.gradient_correction) correction_with(sim, k, per);
+      rates_with(sim, k, per);
+    });
   });
 }
 
@@ -354,8 +357,8 @@ void SoilModule<D>::rates(Simulation<D>& sim) {
 // stress term drops out of its pairs and angular momentum stays exact (the identity left
 // 5.5e-7 of it in the closed test, zero leaves round-off).
 template <int D>
-template <class K>
-void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel, const P& per) {
   const std::size_t n = g_.size(), ns = sim.solids.size();
   const Vec<D>* x = g_.pos().data();
   const double* vol = vol_.data();
@@ -363,7 +366,6 @@ void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel) {
   const double r2max = kernel.support() * kernel.support();
   const double vol_w = std::pow(sim.dp, D);
   const int nt = omp_get_max_threads();
-  const Periodic per = sim.periodic;
   m_t_.prepare(nt);
   ms_t_.prepare(nt);
   // -F dx (x) dx = grad_i W_ij (x) (x_j - x_i) with grad_i W_ij = F (x_i - x_j); the same
@@ -481,8 +483,8 @@ typename SoilModule<D>::Mat SoilModule<D>::renormalised_gradient(const Eigen::Ma
 }
 
 template <int D>
-template <class K>
-void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
   const std::size_t n = g_.size();
   const Vec<D>* x = g_.pos().data();
   const Vec<D>* v = g_.vel().data();
@@ -554,7 +556,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
   const SymR* artr = art;
 #endif
   const Real h_r = static_cast<Real>(h), eta2_r = static_cast<Real>(eta2);
-  const Periodic per = sim.periodic;
   const Real alpha_cp_r = static_cast<Real>(-alpha * cp_), beta_r = static_cast<Real>(beta);
 
   for_each_half_pair<D>(

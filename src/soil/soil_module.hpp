@@ -57,13 +57,14 @@ class SoilModule final : public Module<D> {
   const SoilParams& params() const { return p_; }
 
  private:
-  template <class K>
-  void extrapolate_walls(Simulation<D>& sim, const K& kernel);
-  template <class K>
-  void rates_with(Simulation<D>& sim, const K& kernel);
+  // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
+  template <class K, class P>
+  void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
+  template <class K, class P>
+  void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
   // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
-  template <class K>
-  void correction_with(Simulation<D>& sim, const K& kernel);
+  template <class K, class P>
+  void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
   void set_geostatic_stress(const Simulation<D>& sim);
   // The velocity gradient the hourglass control keeps for particle i (soil_module.cpp).
   std::array<double, D * D> renormalised_gradient(const Eigen::Matrix3d& L, std::size_t i,
