@@ -132,6 +132,32 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/readme_commands_check.py)
     set_tests_properties(readme_commands PROPERTIES LABELS product)
   endif()
+  # A periodic strip (<domain periodic="x">): soil at rest with the same stress at the seam as in
+  # the middle, and water moving at 0.75 m/s that wraps 1.5 periods with none removed (about 30 s).
+  if("fluid" IN_LIST TALUS_MODULES)
+    add_test(NAME periodic_strip
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/periodic_strip_check.py
+              $<TARGET_FILE:talus>)
+    set_tests_properties(periodic_strip PROPERTIES LABELS verification)
+  endif()
+  # The infinite slope (tests/verification/infinite_slope_check.py, docs/validation.md): in CI
+  # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.2, to 0.5 s; about 60 s). The long
+  # tests run both sides of beta_c to 1 s: with hourglass 0 every check holds; with hourglass
+  # 0.2 (the setting used for flowing soil) the check that the shear sits at the floor fails,
+  # a finding that the test keeps asserting (the control's viscosity spreads the shear over the
+  # depth).
+  add_test(NAME infinite_slope_stands
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
+            $<TARGET_FILE:talus> --only below --tmax 0.5)
+  set_tests_properties(infinite_slope_stands PROPERTIES LABELS verification)
+  add_test(NAME infinite_slope_dp5mm
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(infinite_slope_dp5mm PROPERTIES LABELS long)
+  add_test(NAME infinite_slope_hourglass0_dp5mm
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
+            $<TARGET_FILE:talus> --hourglass 0)
+  set_tests_properties(infinite_slope_hourglass0_dp5mm PROPERTIES LABELS long)
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/full_disk_check.py
