@@ -71,7 +71,7 @@ void WcsphModule<D>::setup(Simulation<D>& sim, bool fresh) {
     for (std::size_t i = 0; i < x.size(); ++i)
       rho[i] = eos_.density(p_.rho0 * gmag * (top - x[i].dot(up)));
   }
-  grid_.setup(sim.lo, sim.hi, sim.h);
+  grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
 }
 
 template <int D>
@@ -104,15 +104,17 @@ void WcsphModule<D>::neighbours(Simulation<D>&) {
 
 template <int D>
 void WcsphModule<D>::prepare(Simulation<D>& sim) {
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { extrapolate_walls(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic, [&](const auto& per) { extrapolate_walls(sim, k, per); });
+  });
 }
 
 // Adami et al. 2012, Eq. 27: p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf
 // and Eq. 22 for the no-slip velocity v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. Fixed walls
 // have a_w = 0. The wall density follows from the EOS so that the pair terms stay symmetric.
 template <int D>
-template <class K>
-void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per) {
   ParticleSet<D>& s = sim.solids;
   const std::size_t ns = s.size();
   const Vec<D>* xs = s.pos().data();
@@ -135,7 +137,7 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
     Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero();
     grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t f = b; f < e; ++f) {
-        const Vec<D> dx = xw - xf[f];
+        const Vec<D> dx = per.delta(xw, xf[f]);
         const double r2 = dx.squaredNorm();
         if (r2 >= r2max) continue;
         const double W = kernel.W(std::sqrt(r2));
@@ -164,12 +166,14 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel) {
 
 template <int D>
 void WcsphModule<D>::rates(Simulation<D>& sim) {
-  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) { rates_with(sim, k); });
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic, [&](const auto& per) { rates_with(sim, k, per); });
+  });
 }
 
 template <int D>
-template <class K>
-void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
+template <class K, class P>
+void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
   const std::size_t n = g_.size();
   const Vec<D>* x = g_.pos().data();
   const Vec<D>* v = g_.vel().data();
@@ -227,7 +231,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
       for (std::uint32_t k = 0; k < cnt; ++k) {
         const std::uint32_t j = nb[k];
         const double r2 = nb_r2[k];
-        const Vec<D> dx = xi - x[j];
+        const Vec<D> dx = per.delta(xi, x[j]);
         const double F = kernel.F(std::sqrt(r2));
         const double vdx = (vi - v[j]).dot(dx);
         const double rhoj = rho[j], mj = mass[j];
@@ -254,7 +258,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel) {
 
       sim.solid_grid.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
         for (std::uint32_t j = b; j < e; ++j) {
-          const Vec<D> dx = xi - xs[j];
+          const Vec<D> dx = per.delta(xi, xs[j]);
           const double r2 = dx.squaredNorm();
           if (r2 >= r2max) continue;
           const double F = kernel.F(std::sqrt(r2));

@@ -42,6 +42,9 @@ class SoilModule final : public Module<D> {
   void correct(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
   void reset_neighbours() override { grid_.invalidate(); }
+  // Across a periodic seam the reference position moves with the particle, so that disp stays
+  // the distance travelled.
+  void wrapped(std::size_t i, double shift) override { pos0_[i][0] += shift; }
   // With hourglass control, also the velocity gradient it reads from the last rates (grad_v),
   // so that a resumed run goes on exactly as the uninterrupted one.
   std::vector<std::string> output_columns() const override {
@@ -54,13 +57,14 @@ class SoilModule final : public Module<D> {
   const SoilParams& params() const { return p_; }
 
  private:
-  template <class K>
-  void extrapolate_walls(Simulation<D>& sim, const K& kernel);
-  template <class K>
-  void rates_with(Simulation<D>& sim, const K& kernel);
+  // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
+  template <class K, class P>
+  void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
+  template <class K, class P>
+  void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
   // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
-  template <class K>
-  void correction_with(Simulation<D>& sim, const K& kernel);
+  template <class K, class P>
+  void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
   void set_geostatic_stress(const Simulation<D>& sim);
   // The velocity gradient the hourglass control keeps for particle i (soil_module.cpp).
   std::array<double, D * D> renormalised_gradient(const Eigen::Matrix3d& L, std::size_t i,
