@@ -141,7 +141,8 @@ if("soil" IN_LIST TALUS_MODULES)
     set_tests_properties(periodic_strip PROPERTIES LABELS verification)
   endif()
   # The infinite slope (tests/verification/infinite_slope_check.py, docs/validation.md): in CI
-  # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.2, to 0.5 s; about 60 s). The long
+  # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.2, to 0.5 s; 60-160 s on the shared
+  # 2-core machine, over the minute aimed at). The long
   # tests run both sides of beta_c to 1 s: with hourglass 0 every check holds; with hourglass
   # 0.2 (the setting used for flowing soil) the check that the shear sits at the floor fails,
   # a finding that the test keeps asserting (the control's viscosity spreads the shear over the

@@ -13,7 +13,7 @@
    has crossed the seam, each one's displacement (unwrapped snapshot to snapshot by the minimum
    image) is U t within 0.05 dp, and the pressure next to the seam equals that in the middle,
    row by row, within 0.1 % of rho g H (the strip is invariant under a shift along x, so only
-   round-off may differ: measured below 1e-4; a seam that cut the pairs would leave a free end
+   round-off may differ: measured 1.2e-13; a seam that cut the pairs would leave a free end
    there, a pressure difference of order rho g H).
 Exits 1 if a check fails.
 """
