@@ -18,6 +18,7 @@
 #include "soil/hourglass.hpp"
 #include "soil/mu_i_friction.hpp"
 #include "soil/rock_barrier.hpp"
+#include "soil/wall_shear.hpp"
 
 namespace talus {
 
@@ -214,6 +215,10 @@ void SoilModule<D>::log_config(std::ostream& os) const {
                                 " m^2/s on the pair velocity that L does not explain)"
                           : std::string(" (off)"))
      << "\n"
+     << "  wall stress = "
+     << (p_.wall_shear ? "equilibrium (Adami's isotropic term and the shear traction along no-slip walls)"
+                       : "adami (the isotropic hydrostatic term)")
+     << "\n"
      << "  stress diffusion zeta = " << p_.stress_diffusion
      << (p_.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p_.k0) + ")" : " (off)")
      << "\n"
@@ -286,12 +291,20 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
+  const bool wall_shear = p_.wall_shear;
+  // The fit along the wall needs its offsets to spread by at least 0.2 h (a kernel holds
+  // about h / dp particles each side of the wall particle along it).
+  const double min_var = 0.04 * sim.h * sim.h;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
     const Vec<D> xw = xs[w];
     double sw = 0;
     Sym3 ss;
-    Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero();
+    Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero(), sd = Vec<D>::Zero();
+    // The moments of the stress fit along the wall (soil/wall_shear.hpp), when it is on.
+    Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
+    std::array<Vec<D>, 6> ssd;
+    ssd.fill(Vec<D>::Zero());
     grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t f = b; f < e; ++f) {
         const Vec<D> dx = per.delta(xw, x[f]);
@@ -302,6 +315,11 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         ss = add_scaled(ss, W, sig[f]);
         srr += (rho[f] * W) * dx;
         sv += W * v[f];
+        if (wall_shear) {
+          sd += W * dx;
+          sdd += W * dx * dx.transpose();
+          for (int c = 0; c < 6; ++c) ssd[c] += (W * sig[f].c[c]) * dx;
+        }
       }
     });
     wsum[w] = sw;
@@ -321,6 +339,17 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       const Vec<D> vs_avg = sv / sw;
       if (noslip[mat_s[w]]) {
         vext[w] = 2.0 * vs[w] - vs_avg;
+        if (wall_shear) {
+          const Vec<D> m = sd / sw;
+          const Eigen::Matrix<double, D, D> cov = sdd / sw - m * m.transpose();
+          std::array<Vec<D>, 6> cross;
+          for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
+          Vec<D> div_t;
+          const Vec<D>& n = normal[w];
+          if (soil::tangential_stress_divergence<D>(n, cov, cross, min_var, div_t))
+            sigw = add_scaled(sigw, 1.0,
+                              soil::wall_shear_term<D>(n, gravity - acc_s[w], srr.dot(n) / sw, m.dot(n), div_t));
+        }
       } else {
         // The wall normal comes from the shape that made the wall (gencase). A normal taken
         // from the soil around the wall particle instead tilts near corners and the free

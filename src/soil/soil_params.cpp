@@ -61,6 +61,7 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   p.art_n = e.num_in("art_stress_n", 0.0, 0, 20);
   p.stress_diffusion = e.num_in("stress_diffusion", 0.0, 0, 10);
   p.hourglass = e.num_in("hourglass", 0.0, 0, 1);
+  p.wall_shear = e.choice("wall_shear", "adami", {"adami", "equilibrium"}) == "equilibrium";
   p.gradient_correction = e.choice("gradient_correction", "none", {"none", "bonet-lok"}) == "bonet-lok";
   const std::string k0 = e.str("k0", "jaky");
   double k0v = 0;

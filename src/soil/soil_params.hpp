@@ -37,6 +37,10 @@ struct SoilParams {
   // Hourglass control: a viscosity nu = hourglass * c_p * h on the part of each pair's relative
   // velocity that the particles' velocity gradients do not explain (soil_module.cpp); 0 = off.
   double hourglass = 0;
+  // The stress extrapolated into no-slip walls and rocks: Adami's isotropic hydrostatic term
+  // only (false), or with the shear traction that equilibrium adds along the wall
+  // (soil/wall_shear.hpp; wall_shear="equilibrium").
+  bool wall_shear = false;
   // Bonet & Lok 1999 corrected kernel gradient in the stress term of the momentum equation,
   // which makes the soil conserve angular momentum (docs/case-format.md); off by default.
   bool gradient_correction = false;

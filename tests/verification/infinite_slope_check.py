@@ -53,7 +53,7 @@ G = 9.81
 BETA_C = math.degrees(math.atan(math.sin(math.radians(PHI))))
 
 
-def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall"):
+def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_shear="adami"):
     b = math.radians(beta)
     damp = ('damping="%g" damping_until="%g"' % (damping, settle)) if damping > 0 else ""
     # The floor: fixed wall particles, or one rigid rock body across the whole period held in
@@ -71,7 +71,7 @@ def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall"):
   <constants dp="{dp}" hdp="1.5" kernel="wendland" cfl="0.2" gravity="{G * math.sin(b):.10g} {-G * math.cos(b):.10g}"/>
   <materials>
     <soil name="sand" rho="{RHO}" E="1e6" nu="0.3" c="0" phi="{PHI}" psi="0" cone="plane-strain-flow"
-          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" {damp}/>
+          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" wall_shear="{wall_shear}" {damp}/>
     {floor_mat}
   </materials>
   <geometry>
@@ -98,7 +98,7 @@ def snapshots(run):
 
 def run_case(exe, tmp, name, beta, a):
     case = os.path.join(tmp, name + ".xml")
-    open(case, "w").write(make_case(beta, a.dp, a.hourglass, a.damping, a.settle, a.tmax, a.floor))
+    open(case, "w").write(make_case(beta, a.dp, a.hourglass, a.damping, a.settle, a.tmax, a.floor, a.wall_shear))
     out = os.path.join(tmp, name)
     subprocess.run([exe, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
@@ -150,6 +150,8 @@ def main():
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--delta", type=float, default=2.0, help="degrees either side of beta_c")
     ap.add_argument("--hourglass", type=float, default=0.2)
+    ap.add_argument("--wall-shear", choices=["adami", "equilibrium"], default="adami",
+                    help="the soil's wall_shear: the stress it sees in the floor")
     ap.add_argument("--damping", type=float, default=0.02)
     ap.add_argument("--settle", type=float, default=0.1)
     ap.add_argument("--tmax", type=float, default=1.0)

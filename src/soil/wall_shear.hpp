@@ -1,0 +1,94 @@
+// The shear traction that equilibrium adds to the stress extrapolated into a no-slip wall
+// (`wall_shear="equilibrium"` on <soil>).
+//
+// Adami et al. (2012, Eq. 27) extrapolate a fluid's pressure into a wall with the hydrostatic
+// term (g - a_w) . sum_f rho_f r_wf W / sum_f W, r_wf = x_w - x_f. Applied to soil as an
+// isotropic stress it sets the normal traction only. Equilibrium, div sigma = rho (a - g)
+// (tension positive), also fixes how the shear traction on planes along the wall changes
+// towards it: with n the wall normal (towards the soil) and div_t the divergence along the wall,
+//
+//   d(sigma n)/d(n . x) = rho (a - g) - div_t sigma.
+//
+// Its tangential part is missing from the isotropic term. Without it the wall's shear stress is
+// the first soil row's, and where that part is not zero the first row must carry it alone: on
+// the floor of an infinite slope (gravity along the wall, div_t sigma = 0) the first row reaches
+// the yield cone while the layer above carries only tan(beta). At a vertical wall beside soil at
+// rest the two terms cancel (the weight goes into d sigma_tt / dt), and the correction vanishes.
+//
+// The Taylor step from the soil to the wall, with the Shepard-weighted offsets
+// rho_rn = sum_f rho_f r_wf . n W / sum_f W and r_n = sum_f r_wf . n W / sum_f W (both < 0):
+//
+//   tau = rho_rn (a - g)_t - r_n (div_t sigma)_t,    delta sigma = tau (x) n + n (x) tau,
+//
+// so that delta sigma n = tau (tau . n = 0). The normal part stays Adami's.
+#pragma once
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/vec.hpp"
+
+namespace talus::soil {
+
+// An orthonormal basis of the plane normal to the unit vector n, as the columns of a D x (D-1)
+// matrix.
+template <int D>
+Eigen::Matrix<double, D, D - 1> tangent_basis(const Vec<D>& n) {
+  Eigen::Matrix<double, D, D - 1> t;
+  if constexpr (D == 2) {
+    t.col(0) = Vec<D>(-n[1], n[0]);
+  } else {
+    const Vec<D> a = std::abs(n[0]) < 0.9 ? Vec<D>::UnitX() : Vec<D>::UnitY();
+    const Vec<D> t1 = n.cross(a).normalized();
+    t.col(0) = t1;
+    t.col(1) = n.cross(t1);
+  }
+  return t;
+}
+
+// The tangential part of div_t sigma at a wall particle, from a weighted linear fit of the soil
+// stresses along the wall. The moments are over the soil neighbours f with weights W and offsets
+// d_f = x_w - x_f: cov = sum W (d - m)(d - m)^T / sum W (m the weighted mean offset) and
+// cross[c] = sum W (sigma_c - sigma_mean)(d - m) / sum W for each stress component c (Sym3
+// order). The fit uses the tangential directions only, so a thin slice of soil next to the wall
+// still gives it. Returns false (and leaves `out`) where the offsets along the wall spread less
+// than min_var in some tangential direction (an edge, a corner, a lone particle).
+template <int D>
+bool tangential_stress_divergence(const Vec<D>& n, const Eigen::Matrix<double, D, D>& cov,
+                                  const std::array<Vec<D>, 6>& cross, double min_var, Vec<D>& out) {
+  const Eigen::Matrix<double, D, D - 1> T = tangent_basis<D>(n);
+  const Eigen::Matrix<double, D - 1, D - 1> ct = T.transpose() * cov * T;
+  double lmin = ct(0, 0);
+  if constexpr (D == 3) {
+    const double tr = ct(0, 0) + ct(1, 1), det = ct(0, 0) * ct(1, 1) - ct(0, 1) * ct(1, 0);
+    lmin = 0.5 * tr - std::sqrt(std::max(0.25 * tr * tr - det, 0.0));
+  }
+  if (!(lmin >= min_var)) return false;
+  const Eigen::Matrix<double, D - 1, D - 1> ct_inv = ct.inverse();
+  // d sigma_c / d t_k = -(cross_c^T T ct^-1)_k: the offsets point from the soil to the wall.
+  Vec<D> div = Vec<D>::Zero();
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) {
+      const Eigen::Matrix<double, 1, D - 1> grad = -(cross[kSymIndex[a][b]].transpose() * T) * ct_inv;
+      for (int k = 0; k < D - 1; ++k) div[a] += grad[k] * T(b, k);
+    }
+  out = div - div.dot(n) * n;
+  return true;
+}
+
+// delta sigma = tau (x) n + n (x) tau with tau = -rho_rn (g - a)_t - r_n div_t (tangential),
+// for the unit normal n; a zero normal (a solid particle with no surface of its own) gets none.
+template <int D>
+Sym3 wall_shear_term(const Vec<D>& n, const Vec<D>& g_minus_a, double rho_rn, double r_n,
+                     const Vec<D>& div_t) {
+  Sym3 out;
+  if (n.squaredNorm() < 0.25) return out;
+  const Vec<D> gt = g_minus_a - g_minus_a.dot(n) * n;
+  const Vec<D> tau = -rho_rn * gt - r_n * div_t;
+  for (int a = 0; a < D; ++a)
+    for (int b = a; b < D; ++b) out.c[kSymIndex[a][b]] = tau[a] * n[b] + n[a] * tau[b];
+  return out;
+}
+
+}  // namespace talus::soil

@@ -1,0 +1,179 @@
+// The shear traction term of the wall stress (soil/wall_shear.hpp): for a linear stress field in
+// equilibrium, the Shepard average plus Adami's isotropic term plus the shear term must give the
+// field's own traction at the wall particle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "soil/wall_shear.hpp"
+
+namespace {
+
+using talus::Sym3;
+using talus::Vec;
+using talus::kSymIndex;
+using talus::soil::tangential_stress_divergence;
+using talus::soil::wall_shear_term;
+
+constexpr double kRho = 2000, kG = 9.81, kDp = 0.01, kH = 1.5 * kDp;
+
+// Wendland-like weight of support 2h; any positive weight fits a linear field exactly.
+double weight(double r) {
+  const double q = r / (2 * kH);
+  return q >= 1 ? 0 : std::pow(1 - q, 4) * (1 + 4 * q);
+}
+
+struct WallStress {
+  Sym3 adami;    // Shepard average and the isotropic hydrostatic term
+  Sym3 shear;    // the shear term
+  bool fitted = false;
+};
+
+// The extrapolation of soil_module.cpp for one wall particle at xw with normal n, over soil
+// particles on a dp lattice where inside(x), with the stress field sigma(x).
+WallStress extrapolate(const Vec<2>& xw, const Vec<2>& n, const Vec<2>& g,
+                       const std::function<bool(const Vec<2>&)>& inside,
+                       const std::function<Sym3(const Vec<2>&)>& sigma) {
+  double sw = 0;
+  Sym3 ss;
+  Vec<2> srr = Vec<2>::Zero(), sd = Vec<2>::Zero();
+  Eigen::Matrix2d sdd = Eigen::Matrix2d::Zero();
+  std::array<Vec<2>, 6> ssd;
+  ssd.fill(Vec<2>::Zero());
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) {
+      const Vec<2> xf((i + 0.5) * kDp, (j + 0.5) * kDp);
+      if (!inside(xf)) continue;
+      const Vec<2> d = xw - xf;
+      const double W = weight(d.norm());
+      if (W <= 0) continue;
+      const Sym3 s = sigma(xf);
+      sw += W;
+      for (int c = 0; c < 6; ++c) ss.c[c] += W * s.c[c];
+      srr += kRho * W * d;
+      sd += W * d;
+      sdd += W * d * d.transpose();
+      for (int c = 0; c < 6; ++c) ssd[c] += (W * s.c[c]) * d;
+    }
+  WallStress out;
+  const double dpress = g.dot(srr) / sw;
+  for (int c = 0; c < 6; ++c) out.adami.c[c] = ss.c[c] / sw - (c < 3 ? dpress : 0.0);
+  const Vec<2> m = sd / sw;
+  const Eigen::Matrix2d cov = sdd / sw - m * m.transpose();
+  std::array<Vec<2>, 6> cross;
+  for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
+  Vec<2> div_t;
+  out.fitted = tangential_stress_divergence<2>(n, cov, cross, 0.04 * kH * kH, div_t);
+  if (out.fitted) out.shear = wall_shear_term<2>(n, g, srr.dot(n) / sw, m.dot(n), div_t);
+  return out;
+}
+
+// The floor of an infinite slope: gravity tilted by beta, sigma_xy = rho g sin(beta) d and
+// sigma_yy = -rho g cos(beta) d at the depth d = top - y, the normal stresses equal. The
+// wall's traction must be the field's at the wall particle, where Adami alone gives the first
+// rows' shear stress.
+TEST(WallShear, InfiniteSlopeFloorGetsTheLayersShearTraction) {
+  const double beta = 25 * M_PI / 180, top = 0.2;
+  const Vec<2> g(kG * std::sin(beta), -kG * std::cos(beta));
+  auto sigma = [&](const Vec<2>& x) {
+    const double d = top - x[1];
+    Sym3 s;
+    s.c[0] = s.c[1] = s.c[2] = -kRho * kG * std::cos(beta) * d;
+    s.c[3] = kRho * kG * std::sin(beta) * d;
+    return s;
+  };
+  for (double yw : {-0.5 * kDp, -1.5 * kDp}) {  // the wall layers within 2h of the soil
+    const Vec<2> xw(0.0, yw);
+    const WallStress ws = extrapolate(xw, Vec<2>(0, 1), g, [](const Vec<2>& x) { return x[1] > 0; }, sigma);
+    ASSERT_TRUE(ws.fitted) << "yw = " << yw;
+    const Sym3 exact = sigma(xw);
+    const double scale = kRho * kG * top;
+    EXPECT_NEAR(ws.adami.c[1], exact.c[1], 1e-12 * scale) << "sigma_yy, yw = " << yw;
+    EXPECT_NEAR(ws.adami.c[3] + ws.shear.c[3], exact.c[3], 1e-12 * scale) << "sigma_xy, yw = " << yw;
+    EXPECT_NEAR(ws.shear.c[1], 0.0, 1e-12 * scale);  // the normal traction stays Adami's
+    // Adami alone falls short by rho g sin(beta) times the distance from the soil's centroid.
+    EXPECT_GT(exact.c[3] - ws.adami.c[3], 0.4 * kRho * kG * std::sin(beta) * kDp);
+  }
+}
+
+// A vertical wall beside soil at rest under vertical gravity, sigma_yy = -rho g d and
+// sigma_xx = K0 sigma_yy: the weight goes into d sigma_yy / dy, the wall's shear traction is
+// zero at every depth, and the correction must vanish (the two terms of tau cancel).
+TEST(WallShear, VerticalWallBesideSoilAtRestGetsNoShear) {
+  const Vec<2> g(0, -kG);
+  const double top = 0.2, k0 = 0.6;
+  auto sigma = [&](const Vec<2>& x) {
+    const double d = top - x[1];
+    Sym3 s;
+    s.c[1] = -kRho * kG * d;
+    s.c[0] = s.c[2] = k0 * s.c[1];
+    return s;
+  };
+  const WallStress ws = extrapolate(Vec<2>(-0.5 * kDp, 0.1), Vec<2>(1, 0), g,
+                                    [](const Vec<2>& x) { return x[0] > 0; }, sigma);
+  ASSERT_TRUE(ws.fitted);
+  for (int c = 0; c < 6; ++c) EXPECT_NEAR(ws.shear.c[c], 0.0, 1e-10 * kRho * kG * top) << "component " << c;
+}
+
+TEST(WallShear, NoNormalNoTermAndNoSpreadNoFit) {
+  const Sym3 none = wall_shear_term<2>(Vec<2>::Zero(), Vec<2>(3, -9), -50.0, -0.01, Vec<2>(1, 0));
+  for (double c : none.c) EXPECT_EQ(c, 0.0);
+  // One neighbour: no spread along the wall, no fit.
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  std::array<Vec<2>, 6> cross;
+  cross.fill(Vec<2>::Zero());
+  Vec<2> div(7, 7);
+  EXPECT_FALSE(tangential_stress_divergence<2>(Vec<2>(0, 1), cov, cross, 1e-6, div));
+  EXPECT_EQ(div, Vec<2>(7, 7));
+}
+
+// 3D: the same floor with gravity tilted in x and z; the shear traction in both directions.
+TEST(WallShear, InfiniteSlopeFloor3D) {
+  const Vec<3> g(2.0, -9.0, 1.5);
+  const double top = 0.1;
+  auto sigma = [&](const Vec<3>& x) {
+    const double d = top - x[1];
+    Sym3 s;
+    s.c[0] = s.c[1] = s.c[2] = g[1] * kRho * d;
+    s.c[kSymIndex[0][1]] = kRho * g[0] * d;
+    s.c[kSymIndex[2][1]] = kRho * g[2] * d;
+    return s;
+  };
+  const Vec<3> xw(0, -0.5 * kDp, 0), n(0, 1, 0);
+  double sw = 0;
+  Sym3 ss;
+  Vec<3> srr = Vec<3>::Zero(), sd = Vec<3>::Zero();
+  Eigen::Matrix3d sdd = Eigen::Matrix3d::Zero();
+  std::array<Vec<3>, 6> ssd;
+  ssd.fill(Vec<3>::Zero());
+  for (int i = -6; i <= 6; ++i)
+    for (int j = 0; j <= 6; ++j)
+      for (int k = -6; k <= 6; ++k) {
+        const Vec<3> xf((i + 0.5) * kDp, (j + 0.5) * kDp, (k + 0.5) * kDp);
+        const Vec<3> d = xw - xf;
+        const double W = weight(d.norm());
+        if (W <= 0) continue;
+        const Sym3 s = sigma(xf);
+        sw += W;
+        for (int c = 0; c < 6; ++c) ss.c[c] += W * s.c[c];
+        srr += kRho * W * d;
+        sd += W * d;
+        sdd += W * d * d.transpose();
+        for (int c = 0; c < 6; ++c) ssd[c] += (W * s.c[c]) * d;
+      }
+  const Vec<3> m = sd / sw;
+  std::array<Vec<3>, 6> cross;
+  for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
+  Vec<3> div;
+  ASSERT_TRUE(tangential_stress_divergence<3>(n, sdd / sw - m * m.transpose(), cross, 0.04 * kH * kH, div));
+  const Sym3 t = wall_shear_term<3>(n, g, srr.dot(n) / sw, m.dot(n), div);
+  const Sym3 exact = sigma(xw);
+  for (int a : {0, 2}) {
+    const int c = kSymIndex[a][1];
+    EXPECT_NEAR(ss.c[c] / sw + t.c[c], exact.c[c], 1e-12 * kRho * kG * top) << "component " << c;
+  }
+}
+
+}  // namespace
