@@ -9,9 +9,11 @@ error against the experiment's 0.43 m, height at the wall, RMS distance to the e
 surface and the failure-line angle (the experiment gives 34.8 deg with the same fit). Writes a
 figure of run-out error and surface RMS against wall time (log x).
 
-Default case: xml_cases/tcase1_granular_collapse_E084.xml (E = 0.84 MPa, Bui's own value, mu(I)
-friction); the 8.4 MPa case is --case xml_cases/tcase1_granular_collapse.xml (about 3x more
-steps), and the constant-friction soil --case xml_cases/tcase1_granular_collapse_E084_constphi.xml.
+Default case: xml_cases/tcase1_granular_collapse_E084.xml (E = 0.84 MPa, Bui's own value, the
+validated soil configuration); the 8.4 MPa case is --case xml_cases/tcase1_granular_collapse.xml
+(about 3x more steps), the mu(I) friction --case xml_cases/tcase1_granular_collapse_E084_mu_i.xml,
+and the constant friction without hourglass control (the benchmarks' soil case)
+--case xml_cases/tcase1_granular_collapse_E084_constphi.xml.
 Cost with 2 threads and E = 0.84 MPa (CFL 0.4), 1 s: dp = 4 mm about 7 s, 2 mm about 45 s,
 1 mm about 8x the 2 mm run.
 

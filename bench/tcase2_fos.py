@@ -10,6 +10,7 @@ Bishop FoS, SPH FoS and its bracket, the error, the number of runs and their tot
   bench/tcase2_fos.py                                  (dp = 0.25 m, both slopes; ~3 min)
   bench/tcase2_fos.py --dps 0.25,0.125 --slopes 10     (the finer run costs ~8x per SRF)
   bench/tcase2_fos.py --cone plane-strain              (the seed paper's Eq. 8 cone)
+  bench/tcase2_fos.py --set hourglass=0.2              (any attribute of <soil>, repeatable)
 """
 import argparse
 import json
@@ -30,6 +31,8 @@ def main():
     ap.add_argument("--dps", default="0.25")
     ap.add_argument("--slopes", default="10,5")
     ap.add_argument("--cone", help="override the cone of <soil> (plane-strain, plane-strain-flow, ...)")
+    ap.add_argument("--set", action="append", default=[], metavar="ATTR=VALUE",
+                    help="an attribute of <soil> (repeatable)")
     ap.add_argument("--tol", type=float, default=0.02)
     ap.add_argument("--outdir")
     ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
@@ -43,8 +46,10 @@ def main():
             xml = set_attr(xml, "constants", "dp", dp)
             if args.cone:
                 xml = set_attr(xml, "soil", "cone", args.cone)
+            for attr, value in (kv.split("=", 1) for kv in args.set):
+                xml = set_attr(xml, "soil", attr, value)
             cone = get_attr(xml, "soil", "cone") or "plane-strain"
-            d = os.path.join(out, "H%s_dp%s_%s" % (h, dp, cone))
+            d = os.path.join(out, "H%s_dp%s_%s%s" % (h, dp, cone, "".join("_" + kv for kv in args.set)))
             os.makedirs(d, exist_ok=True)
             case = os.path.join(d, "case.xml")
             open(case, "w").write(xml)

@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- T-Case 1 with E = 0.84 MPa and a constant friction angle: tcase1_granular_collapse_E084.xml
-     without its mu(I) friction, everything else the same (rho 2650 kg/m^3, nu 0.3, c 0,
-     phi 19.8 deg, psi 0, both walls no-slip, CFL 0.4). At dp 2 mm its run-out is 6.3 % long and
-     its failure line 27.9 deg, outside the experiment's tolerances (docs/validation.md, T-Case 1).
-     The benchmarks of docs/performance.md run this case.
+<!-- T-Case 1 with E = 0.84 MPa, a constant friction angle, the seed's Eq. 8 cone and no hourglass
+     control: tcase1_granular_collapse_E084.xml before the validated configuration (rho
+     2650 kg/m^3, nu 0.3, c 0, phi 19.8 deg, psi 0, both walls no-slip, CFL 0.4). At dp 2 mm its
+     run-out is 6.3 % long and its failure line 27.9 deg (docs/validation.md, T-Case 1); its
+     run-out does not converge in dp. The benchmarks of docs/performance.md run this case.
      talus gencase xml_cases/tcase1_granular_collapse_E084_constphi.xml out/tcase1_E084_constphi -->
 <talus version="1" name="tcase1_granular_collapse_E084_constphi" dim="2">
   <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 -9.81"/>

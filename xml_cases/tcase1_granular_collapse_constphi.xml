@@ -1,9 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- T-Case 1 with a constant friction angle: tcase1_granular_collapse.xml (E = 8.4 MPa) without
-     its mu(I) friction, everything else the same: the elastic-perfectly-plastic Drucker-Prager
-     soil of Bui et al. 2008 as the issue names it (rho 2650 kg/m^3, nu 0.3, c 0, phi 19.8 deg,
-     psi 0), both walls no-slip. At dp 2 mm its failure line is 27.7 deg, 0.3 deg below the
-     experiment's band (docs/validation.md, T-Case 1).
+<!-- T-Case 1 (E = 8.4 MPa) with a constant friction angle, the seed's Eq. 8 cone and no hourglass
+     control: tcase1_granular_collapse.xml before the validated configuration (rho 2650 kg/m^3,
+     nu 0.3, c 0, phi 19.8 deg, psi 0, both walls no-slip). At dp 2 mm its failure line is
+     27.7 deg (docs/validation.md, T-Case 1).
      talus gencase xml_cases/tcase1_granular_collapse_constphi.xml out/tcase1_constphi -->
 <talus version="1" name="tcase1_granular_collapse_constphi" dim="2">
   <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- T-Case 2, the stable twin: the same cohesive soil and 45 deg slope as
      tcase2_cohesive_slope.xml, but 5 m high (crest 15 m back to the roller wall at x = 0, toe at
-     x = 20 m, base to x = 45 m), the same cone. Bishop (talus fos) gives FoS 1.30 on this
+     x = 20 m, base to x = 45 m), the same soil configuration. Bishop (talus fos) gives FoS 1.30 on this
      lattice (1.31 on the drawn geometry): after the damped settling
      to t = 1 s the slope must stand (maximum displacement from t = 1 s to 4 s under 2 cm).
      talus gencase xml_cases/tcase2_cohesive_slope_H5.xml out/tcase2_H5 && talus run out/tcase2_H5 -->
@@ -9,7 +9,7 @@
   <constants dp="0.25" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
     <soil name="clay" rho="2100" E="15e6" nu="0.25" c="11e3" phi="20" psi="0" cone="plane-strain-flow"
-          plasticity="bui-rate" visco="0.1" k0="jaky" damping="0.02" damping_until="1"/>
+          plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky" damping="0.02" damping_until="1"/>
     <wall name="base" slip="noslip"/>
     <wall name="roller" slip="freeslip"/>
   </materials>

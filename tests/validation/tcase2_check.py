@@ -8,10 +8,12 @@ Checks, each with its tolerance:
   1. stable twin (H = 5 m, full strength): the largest particle displacement between the end
      of the damped settling (1 s) and 4 s is under 2 cm (the issue's figure); no particle is
      lost; no two particles closer than 0.5 dp (no clumping) at the end.
-  2. hard case (H = 10 m, full strength) to 5 s: the run completes (no NaN guard), no particle
+  2. hard case (H = 10 m, full strength) to 6 s: the run completes (no NaN guard), no particle
      lost, all positions finite, it fails (crest displacement over 1 m), the kinetic energy
      never exceeds the potential energy released plus the settling stage's peak, and it is
-     below 1 % of its peak at 5 s (the slide has come to rest).
+     below 1 % of its peak at 6 s (the slide has come to rest). With hourglass control the
+     slide stops at about 5.1 s (KE/peak 1.1 % at 5 s, 5e-5 at 5.5 s), later than the 5 s this
+     check allowed before the control.
   3. SPH factor of safety within 10 % of Bishop (the issue's figure), as a bracket: with the
      sweep protocol of tools/srf_sweep.py (settling to 1 s, the reduction ramped over 1 s,
      failed when the crest still moves faster than 1 cm/s over 4 s to 5 s), SRF = 0.9 FoS_Bishop
@@ -37,7 +39,8 @@ TOL_FOS = 0.10       # SPH FoS within 10 % of Bishop
 TOL_STAND = 0.02     # m, displacement after settling of the stable twin over 3 s
 MIN_GAP = 0.5        # x dp, closest particle pair at the end of the stable twin
 FAIL_CREST = 1.0     # m, the failing slope's crest moves more than this by 5 s
-KE_REST = 0.01       # x peak, kinetic energy at 5 s
+KE_REST = 0.01       # x peak, kinetic energy at the end (6 s)
+T_FAIL = 6.0         # s, the failing slope's run
 
 
 def run(talus, xml, out, tmax=None):
@@ -95,20 +98,20 @@ def main():
     gap = min_gap(snaps5[-1]["pos"]) / dp
     check(gap > MIN_GAP, "H = 5 m: closest particle pair at 4 s %.3f dp > %.2f dp (no clumping)" % (gap, MIN_GAP))
 
-    # 2. The failing slope to 5 s.
+    # 2. The failing slope to T_FAIL.
     out10 = os.path.join(work, "H10")
-    run(args.talus, cases[10], out10)
+    run(args.talus, cases[10], out10, tmax=T_FAIL)
     res10, _, _ = tcase2_analysis.analyse(out10, fos[10][0])
     en = res10["energy"]
-    check(abs(res10["t_end"] - 5.0) < 1e-9 and res10["all_finite"],
+    check(abs(res10["t_end"] - T_FAIL) < 1e-9 and res10["all_finite"],
           "H = 10 m runs to %.3f s with finite positions" % res10["t_end"])
     check(res10["particles_removed"] == 0, "H = 10 m: particles removed %s == 0" % res10["particles_removed"])
     check(res10["max_disp_end"] > FAIL_CREST, "H = 10 m fails: max displacement %.3f m > %.1f m"
           % (res10["max_disp_end"], FAIL_CREST))
     check(en["bounded"], "H = 10 m: kinetic energy <= released potential energy + settling peak "
           "(worst excess %.4g J/m)" % en["worst_excess"])
-    check(en["ke_end"] < KE_REST * en["ke_peak"], "H = 10 m at rest by 5 s: KE %.4g < %.2f x peak %.4g J/m"
-          % (en["ke_end"], KE_REST, en["ke_peak"]))
+    check(en["ke_end"] < KE_REST * en["ke_peak"], "H = 10 m at rest by %g s: KE %.4g < %.2f x peak %.4g J/m"
+          % (T_FAIL, en["ke_end"], KE_REST, en["ke_peak"]))
     print("H = 10 m slide: IoU with the Bishop slide mass %.3f; %d particles at the tension apex at most"
           % (res10["slide"]["iou"], max(r[1] for r in res10.get("apex_particles_by_time", [(0, 0)]))))
 

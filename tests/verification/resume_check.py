@@ -31,9 +31,9 @@ CASES = {
     # must resume too.
     "soil": ("tcase1_granular_collapse_E084_constphi.xml",
              {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"', 'radius="0.003"': 'radius="0.01"'}),
-    # T-Case 1 as validated, with friction="mu-i": each particle's cone comes from the state at
-    # the start of the step, so it must resume as well.
-    "soil_mu_i": ("tcase1_granular_collapse_E084.xml",
+    # T-Case 1 with friction="mu-i": each particle's cone comes from the state at the start of
+    # the step, so it must resume as well.
+    "soil_mu_i": ("tcase1_granular_collapse_E084_mu_i.xml",
                   {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"', 'radius="0.003"': 'radius="0.01"'}),
     # Rocks in sand: the bodies' state (/bodies) and the moving solids (group rock) must resume.
     "rock": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"'}),
