@@ -53,10 +53,12 @@ Eigen::Matrix<double, D, D - 1> tangent_basis(const Vec<D>& n) {
 // cross[c] = sum W (sigma_c - sigma_mean)(d - m) / sum W for each stress component c (Sym3
 // order). The fit uses the tangential directions only, so a thin slice of soil next to the wall
 // still gives it. Returns false (and leaves `out`) where the offsets along the wall spread less
-// than min_var in some tangential direction (an edge, a corner, a lone particle).
+// than min_var in some tangential direction (an edge, a corner, a lone particle), or where n is
+// not a unit normal.
 template <int D>
 bool tangential_stress_divergence(const Vec<D>& n, const Eigen::Matrix<double, D, D>& cov,
                                   const std::array<Vec<D>, 6>& cross, double min_var, Vec<D>& out) {
+  if (n.squaredNorm() < 0.25) return false;  // no wall normal: no plane to fit along
   const Eigen::Matrix<double, D, D - 1> T = tangent_basis<D>(n);
   const Eigen::Matrix<double, D - 1, D - 1> ct = T.transpose() * cov * T;
   double lmin = ct(0, 0);

@@ -127,6 +127,10 @@ TEST(WallShear, NoNormalNoTermAndNoSpreadNoFit) {
   Vec<2> div(7, 7);
   EXPECT_FALSE(tangential_stress_divergence<2>(Vec<2>(0, 1), cov, cross, 1e-6, div));
   EXPECT_EQ(div, Vec<2>(7, 7));
+  // A spread that would fit, but no wall normal.
+  cov << 1, 0, 0, 1;
+  EXPECT_FALSE(tangential_stress_divergence<2>(Vec<2>::Zero(), cov, cross, 1e-6, div));
+  EXPECT_EQ(div, Vec<2>(7, 7));
 }
 
 // 3D: the same floor with gravity tilted in x and z; the shear traction in both directions.
