@@ -31,43 +31,58 @@ struct WallStress {
   bool fitted = false;
 };
 
-// The extrapolation of soil_module.cpp for one wall particle at xw with normal n, over soil
-// particles on a dp lattice where inside(x), with the stress field sigma(x).
+// The sums that soil_module.cpp's wall extrapolation forms over the soil neighbours of one
+// wall particle, and what it makes of them.
+template <int D>
+struct Moments {
+  double sw = 0;
+  Sym3 ss;
+  Vec<D> srr = Vec<D>::Zero(), sd = Vec<D>::Zero();
+  Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
+  std::array<Vec<D>, 6> ssd = [] {
+    std::array<Vec<D>, 6> a;
+    a.fill(Vec<D>::Zero());
+    return a;
+  }();
+
+  // A soil neighbour at the offset d = x_w - x_f with stress s.
+  void add(const Vec<D>& d, const Sym3& s) {
+    const double W = weight(d.norm());
+    if (W <= 0) return;
+    sw += W;
+    for (int c = 0; c < 6; ++c) ss.c[c] += W * s.c[c];
+    srr += kRho * W * d;
+    sd += W * d;
+    sdd += W * d * d.transpose();
+    for (int c = 0; c < 6; ++c) ssd[c] += (W * s.c[c]) * d;
+  }
+
+  WallStress extrapolate(const Vec<D>& n, const Vec<D>& g) const {
+    WallStress out;
+    const double dpress = g.dot(srr) / sw;
+    for (int c = 0; c < 6; ++c) out.adami.c[c] = ss.c[c] / sw - (c < 3 ? dpress : 0.0);
+    const Vec<D> m = sd / sw;
+    std::array<Vec<D>, 6> cross;
+    for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
+    Vec<D> div_t;
+    out.fitted = tangential_stress_divergence<D>(n, sdd / sw - m * m.transpose(), cross, 0.04 * kH * kH, div_t);
+    if (out.fitted) out.shear = wall_shear_term<D>(n, g, srr.dot(n) / sw, m.dot(n), div_t);
+    return out;
+  }
+};
+
+// The extrapolation for one wall particle at xw with normal n, over soil particles on a dp
+// lattice where inside(x), with the stress field sigma(x).
 WallStress extrapolate(const Vec<2>& xw, const Vec<2>& n, const Vec<2>& g,
                        const std::function<bool(const Vec<2>&)>& inside,
                        const std::function<Sym3(const Vec<2>&)>& sigma) {
-  double sw = 0;
-  Sym3 ss;
-  Vec<2> srr = Vec<2>::Zero(), sd = Vec<2>::Zero();
-  Eigen::Matrix2d sdd = Eigen::Matrix2d::Zero();
-  std::array<Vec<2>, 6> ssd;
-  ssd.fill(Vec<2>::Zero());
+  Moments<2> mom;
   for (int i = -20; i <= 20; ++i)
     for (int j = -20; j <= 20; ++j) {
       const Vec<2> xf((i + 0.5) * kDp, (j + 0.5) * kDp);
-      if (!inside(xf)) continue;
-      const Vec<2> d = xw - xf;
-      const double W = weight(d.norm());
-      if (W <= 0) continue;
-      const Sym3 s = sigma(xf);
-      sw += W;
-      for (int c = 0; c < 6; ++c) ss.c[c] += W * s.c[c];
-      srr += kRho * W * d;
-      sd += W * d;
-      sdd += W * d * d.transpose();
-      for (int c = 0; c < 6; ++c) ssd[c] += (W * s.c[c]) * d;
+      if (inside(xf)) mom.add(xw - xf, sigma(xf));
     }
-  WallStress out;
-  const double dpress = g.dot(srr) / sw;
-  for (int c = 0; c < 6; ++c) out.adami.c[c] = ss.c[c] / sw - (c < 3 ? dpress : 0.0);
-  const Vec<2> m = sd / sw;
-  const Eigen::Matrix2d cov = sdd / sw - m * m.transpose();
-  std::array<Vec<2>, 6> cross;
-  for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
-  Vec<2> div_t;
-  out.fitted = tangential_stress_divergence<2>(n, cov, cross, 0.04 * kH * kH, div_t);
-  if (out.fitted) out.shear = wall_shear_term<2>(n, g, srr.dot(n) / sw, m.dot(n), div_t);
-  return out;
+  return mom.extrapolate(n, g);
 }
 
 // The floor of an infinite slope: gravity tilted by beta, sigma_xy = rho g sin(beta) d and
@@ -146,37 +161,19 @@ TEST(WallShear, InfiniteSlopeFloor3D) {
     return s;
   };
   const Vec<3> xw(0, -0.5 * kDp, 0), n(0, 1, 0);
-  double sw = 0;
-  Sym3 ss;
-  Vec<3> srr = Vec<3>::Zero(), sd = Vec<3>::Zero();
-  Eigen::Matrix3d sdd = Eigen::Matrix3d::Zero();
-  std::array<Vec<3>, 6> ssd;
-  ssd.fill(Vec<3>::Zero());
+  Moments<3> mom;
   for (int i = -6; i <= 6; ++i)
     for (int j = 0; j <= 6; ++j)
       for (int k = -6; k <= 6; ++k) {
         const Vec<3> xf((i + 0.5) * kDp, (j + 0.5) * kDp, (k + 0.5) * kDp);
-        const Vec<3> d = xw - xf;
-        const double W = weight(d.norm());
-        if (W <= 0) continue;
-        const Sym3 s = sigma(xf);
-        sw += W;
-        for (int c = 0; c < 6; ++c) ss.c[c] += W * s.c[c];
-        srr += kRho * W * d;
-        sd += W * d;
-        sdd += W * d * d.transpose();
-        for (int c = 0; c < 6; ++c) ssd[c] += (W * s.c[c]) * d;
+        mom.add(xw - xf, sigma(xf));
       }
-  const Vec<3> m = sd / sw;
-  std::array<Vec<3>, 6> cross;
-  for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
-  Vec<3> div;
-  ASSERT_TRUE(tangential_stress_divergence<3>(n, sdd / sw - m * m.transpose(), cross, 0.04 * kH * kH, div));
-  const Sym3 t = wall_shear_term<3>(n, g, srr.dot(n) / sw, m.dot(n), div);
+  const WallStress ws = mom.extrapolate(n, g);
+  ASSERT_TRUE(ws.fitted);
   const Sym3 exact = sigma(xw);
   for (int a : {0, 2}) {
     const int c = kSymIndex[a][1];
-    EXPECT_NEAR(ss.c[c] / sw + t.c[c], exact.c[c], 1e-12 * kRho * kG * top) << "component " << c;
+    EXPECT_NEAR(mom.ss.c[c] / mom.sw + ws.shear.c[c], exact.c[c], 1e-12 * kRho * kG * top) << "component " << c;
   }
 }
 
