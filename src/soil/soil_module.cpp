@@ -501,8 +501,11 @@ typename SoilModule<D>::Mat SoilModule<D>::renormalised_gradient(const Eigen::Ma
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) M(a, b) += hgm_t_.per_thread[t][i][a * D + b];
   const Eigen::Matrix<double, D, D> Ld = L.template topLeftCorner<D, D>();
-  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(
-                          M, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  // M is symmetric (M_ab = -sum_j V_j F_ij x_a x_b): its eigenvalues in closed form (Eigen's
+  // computeDirect, 2x2 and 3x3), not the iterative QR, which took a tenth of a soil run.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eig;
+  eig.computeDirect(M, Eigen::EigenvaluesOnly);
+  const double lmin = eig.eigenvalues()[0];
   const Eigen::Matrix<double, D, D> Lc =
       lmin > kMinEig ? Eigen::Matrix<double, D, D>(Ld * M.inverse()) : Ld;
   Mat out;
