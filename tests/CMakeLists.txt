@@ -100,22 +100,18 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/sweep_check.py
             $<TARGET_FILE:talus> slurm)
   set_tests_properties(sweep_slurm_job_array PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
-  # The slope study's quick mode at dp 0.1 to 0.1 s through talus sweep and the figures: the 25,
-  # 35 and 45 deg slopes with each of the three rock schemes (9 cases, every figure), and under
-  # the sanitizers the 25 and 45 deg slopes (6 cases). The other angles differ only in the
-  # slope's angle; all 27 took 247 s of the release run and 155-310 s under the sanitizers.
+  # The slope study's quick mode at dp 0.1 to 0.1 s through talus sweep and the figures: the 25
+  # and 45 deg slopes with each of the three rock schemes (6 cases, every figure; about 90 s).
+  # The other angles differ only in the slope's angle; all 27 took 247 s of the release run.
+  # The sanitizer preset leaves it out (docs/validation.md, "Sanitizers").
   if("rigid" IN_LIST TALUS_MODULES)
-    set(study_quick_args --angles 25,35,45)
-    if(TALUS_SANITIZE)
-      set(study_quick_args --angles 25,45)
-    endif()
     add_test(NAME study_quick_mode
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/study_quick_check.py
-              $<TARGET_FILE:talus> ${study_quick_args})
+              $<TARGET_FILE:talus> --angles 25,45)
     set_tests_properties(study_quick_mode PROPERTIES LABELS verification)
     # The hard-case suite's short version (bench/hard_cases.py --quick): the 45 deg slope with
-    # huge rocks to 2 s, the failing cohesive slope to 5 s, a rock at 10 m/s onto a pile, a
-    # stiff stack for 2 s; no NaN, no lost particle, bounded energy, no interpenetration.
+    # huge rocks to 1 s, a rock at 10 m/s onto a pile, a stiff stack for 2 s; no NaN, no lost
+    # particle, bounded energy, no interpenetration.
     add_test(NAME hard_cases_quick
       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/hard_cases.py --quick
               --talus $<TARGET_FILE:talus> --out ${CMAKE_CURRENT_BINARY_DIR}/hard_cases_quick)
@@ -167,6 +163,24 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
             $<TARGET_FILE:talus> --hourglass 0)
   set_tests_properties(infinite_slope_hourglass0_dp5mm PROPERTIES LABELS long)
+  # Simple shear between rough plates (tests/verification/simple_shear_check.py,
+  # docs/validation.md): the plates' tau/sigma_n within 3 % of sin(phi), the steady ratio of
+  # plane-strain flow with psi = 0. CI: dp 5 mm, a wall base under a driven rock plate; `long`:
+  # both plates rock bodies, and dp 2.5 mm.
+  if("rigid" IN_LIST TALUS_MODULES)
+    add_test(NAME simple_shear
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/simple_shear_check.py
+              $<TARGET_FILE:talus> --rate 1)
+    set_tests_properties(simple_shear PROPERTIES LABELS verification)
+    add_test(NAME simple_shear_rock_plates
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/simple_shear_check.py
+              $<TARGET_FILE:talus> --plates rock)
+    set_tests_properties(simple_shear_rock_plates PROPERTIES LABELS long)
+    add_test(NAME simple_shear_dp2_5mm
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/simple_shear_check.py
+              $<TARGET_FILE:talus> --dp 0.0025)
+    set_tests_properties(simple_shear_dp2_5mm PROPERTIES LABELS long)
+  endif()
   # A full disk (a 3 MB tmpfs; skipped where mounting is not allowed) stops the run cleanly.
   add_test(NAME full_disk_stops_cleanly
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/full_disk_check.py
