@@ -74,6 +74,18 @@ endif()
 add_subdirectory(src)
 
 if(TALUS_FUZZ)
+  # The fuzz target runs the case reader only (read_case_text and the material parsers). The
+  # physics loops and the output code it links but never executes are compiled at -O0, which
+  # takes a fraction of -O1's time for these template-heavy files (the soil module alone took
+  # 144 s of a 280 s fuzz build on 2 cores).
+  foreach(f soil/soil_module.cpp fluid/wcsph_module.cpp rigid/bodies_module.cpp)
+    get_filename_component(d src/${f} DIRECTORY)
+    set_source_files_properties(src/${f} DIRECTORY ${d} PROPERTIES COMPILE_OPTIONS -O0)
+  endforeach()
+  set_source_files_properties(src/rigid/dem_contacts.cpp src/rigid/rigid_motion.cpp
+    src/core/simulation.cpp src/io/snapshot.cpp src/run/run_driver.cpp src/run/probes.cpp
+    src/run/sweep.cpp src/post/measure.cpp src/post/vtk_export.cpp
+    DIRECTORY src PROPERTIES COMPILE_OPTIONS -O0)
   add_executable(fuzz_case_reader tests/fuzz/fuzz_case_reader.cpp)
   target_link_libraries(fuzz_case_reader PRIVATE talus_lib)
   target_link_options(fuzz_case_reader PRIVATE -fsanitize=fuzzer)

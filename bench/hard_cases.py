@@ -13,8 +13,10 @@ no NaN, no lost particle, bounded total energy and no interpenetration beyond 5 
   bench/hard_cases.py [--out out/hard_cases] [--threads 2] [--dp 0.1] [--quick] [--only NAME,...]
                       [--talus build/release/talus]
 
---quick (CI, about 3 minutes on 2 cores): the slope with rocks to 2 s and the stack to 2 s;
-the other two as above. --dp sets the slope's resolution (default 0.1 m, 21,000 particles;
+--quick (CI, about 2.5 minutes on 2 cores): the slope with rocks to 1 s (it has begun to fail:
+the crest moves at about 1 m/s), the stack to 2 s and the rock onto the pile as above; the
+cohesive slope is left out, since CTest tcase2_cohesive_slope runs the same case to 6 s and
+asserts its run, its particles and its energy bound (tests/validation/tcase2_check.py). --dp sets the slope's resolution (default 0.1 m, 21,000 particles;
 the study's 0.05 m has 70,000). Prints one line per check and a table with the wall time of
 each case; exits 1 when a check fails.
 """
@@ -45,7 +47,7 @@ def with_tmax(src, dst, tmax, tout=None):
 
 
 def cases(args, work):
-    slope_t = 2.0 if args.quick else 5.0
+    slope_t = 1.0 if args.quick else 5.0
     stack_t = 2.0 if args.quick else 10.0
     gen = os.path.join(work, "study")
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), gen, "--dp", str(args.dp),
@@ -54,12 +56,14 @@ def cases(args, work):
     xc = os.path.join(ROOT, "xml_cases")
     # (name, case file, the snapshot groups whose energy counts: the DEM cases' idle water
     # tank, there only because a case needs a continuum, is left out)
-    return [("slope_huge_rocks", os.path.join(gen, "H45.xml"), None),
-            ("cohesive_slope", with_tmax(os.path.join(xc, "tcase2_cohesive_slope.xml"),
-                                         os.path.join(work, "cohesive_slope.xml"), 5.0, 0.25), None),
-            ("rock_onto_pile", os.path.join(xc, "hard", "rock_onto_pile.xml"), ["rock"]),
+    out = [("slope_huge_rocks", os.path.join(gen, "H45.xml"), None)]
+    if not args.quick:
+        out.append(("cohesive_slope", with_tmax(os.path.join(xc, "tcase2_cohesive_slope.xml"),
+                                                os.path.join(work, "cohesive_slope.xml"), 5.0, 0.25), None))
+    out += [("rock_onto_pile", os.path.join(xc, "hard", "rock_onto_pile.xml"), ["rock"]),
             ("rock_stack", with_tmax(os.path.join(xc, "hard", "rock_stack.xml"),
                                      os.path.join(work, "rock_stack.xml"), stack_t), ["rock"])]
+    return out
 
 
 def main():

@@ -7,9 +7,9 @@ more the steeper the slope (the elastic response to gravity; the failure itself 
 study).
 
 --angles A,B,...: only those slope angles, each with the three schemes (3 x the number of angles
-cases); without it all 27 cases. CTest runs 25, 35 and 45 deg in the release build (9 cases)
-and 25 and 45 deg under the sanitizers (6 cases); both draw every figure. The other angles take
-the same code paths: all 27 took 247 s of the release run and 155-310 s under the sanitizers.
+cases); without it all 27 cases. CTest runs 25 and 45 deg in the release build (6 cases, every
+figure drawn); the sanitizer preset leaves it out. The other angles take the same code paths:
+all 27 took 247 s of the release run.
 
   study_quick_check.py TALUS_EXE [--keep DIR] [--angles 25,45]
 """
