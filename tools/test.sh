@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test suite: about 30 minutes on 2 cores. Expects tools/setup.sh --tests to have run.
+# The test suite: about 35 minutes on 2 cores. Expects tools/setup.sh --tests to have run.
 #
 #  1. A clone that stands alone: the repository is cloned into an empty temporary folder, with
 #     nothing beside it, and the working tree's uncommitted changes are copied in (there are
@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 jobs=$(nproc)
-echo "test: the suite takes about 30 minutes on 2 cores: the release tests in a standalone clone," \
+echo "test: the suite takes about 35 minutes on 2 cores: the release tests in a standalone clone," \
      "then the sanitizers, then ${FUZZ_SECONDS:-60} s of fuzzing"
 
 for tool in pvbatch Xvfb clang++-14; do

@@ -36,7 +36,7 @@ LONG = {
         "needs the 5-minute T-Case 1 run before it",
     "python3 tools/srf_sweep.py xml_cases/tcase2_cohesive_slope.xml --bisect 0.8 1.0 --outdir out/srf":
         "a bisection of several 10-s runs, about 10 min",
-    "python3 bench/hard_cases.py --quick": "about 3 min; CTest hard_cases_quick runs it",
+    "python3 bench/hard_cases.py --quick": "about 2 min; CTest hard_cases_quick runs it",
     "python3 bench/run_all.py": "the benchmark table, about 15 min",
     "cmake --preset release && cmake --build --preset release && ctest --preset release":
         "the release suite, which tools/test.sh runs",
