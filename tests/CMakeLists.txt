@@ -208,6 +208,16 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.01 --tol 0.10)
     set_tests_properties(footing_prandtl_bdp20 PROPERTIES LABELS long)
+    # phi = psi = 20 deg (associated flow) against Prandtl-Reissner's N_c = 14.83: the peak
+    # load within 15 % at B/dp = 10 and 20 (about 2 and 12 min).
+    foreach(case "10;0.02" "20;0.01")
+      list(GET case 0 bdp)
+      list(GET case 1 dp)
+      add_test(NAME footing_phi20_bdp${bdp}
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
+                $<TARGET_FILE:talus> --phi 20 --dp ${dp} --tol 0.15)
+      set_tests_properties(footing_phi20_bdp${bdp} PROPERTIES LABELS long)
+    endforeach()
   endif()
   # T-Case 1 at full resolution (dp 2 mm), the validated configuration with Bui's E = 0.84 MPa.
   # (The 8.4 MPa case takes 6x the steps and has not been measured in this configuration at

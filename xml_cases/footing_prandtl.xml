@@ -13,7 +13,7 @@
 <talus version="1" name="footing_prandtl" dim="2">
   <constants dp="0.02" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 0"/>
   <materials>
-    <soil name="clay" rho="2000" E="1e7" nu="0.3" c="10000" phi="0" psi="0"
+    <soil name="clay" rho="2000" E="1e7" nu="0.3" c="10000" phi="0" psi="0" cone="plane-strain-flow"
           plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="none"/>
     <wall name="box" slip="noslip"/>
     <rock name="steel" rho="7800" E="2e11" nu="0.3" slip="noslip" contact="none"/>
