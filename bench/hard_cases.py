@@ -13,11 +13,11 @@ no NaN, no lost particle, bounded total energy and no interpenetration beyond 5 
   bench/hard_cases.py [--out out/hard_cases] [--threads 2] [--dp 0.1] [--quick] [--only NAME,...]
                       [--talus build/release/talus]
 
---quick (CI, about 2.5 minutes on 2 cores): the slope with rocks to 1 s (it has begun to fail:
-the crest moves at about 1 m/s), the stack to 2 s and the rock onto the pile as above; the
-cohesive slope is left out, since CTest tcase2_cohesive_slope runs the same case to 6 s and
-asserts its run, its particles and its energy bound (tests/validation/tcase2_check.py). --dp sets the slope's resolution (default 0.1 m, 21,000 particles;
-the study's 0.05 m has 70,000). Prints one line per check and a table with the wall time of
+--quick (CI, about 2 minutes on 2 cores): the slope with rocks to 1 s, the stack to 2 s and the
+rock onto the pile as above. The cohesive slope is left out: CTest tcase2_cohesive_slope runs
+the same case to 6 s and asserts its run, its particles and its energy bound
+(tests/validation/tcase2_check.py). --dp sets the slope's resolution (default 0.1 m, 21,000
+particles; the study's 0.05 m has 70,000). Prints one line per check and a table with the wall time of
 each case; exits 1 when a check fails.
 """
 import argparse
