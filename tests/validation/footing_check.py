@@ -12,10 +12,10 @@ B = 0.2 m, c = 10 kPa, pushed at 10 mm/s).
      largest 1-mm mean (a stress field ruined by particle-scale modes loses its load: 0.9 c
      without artificial viscosity or hourglass control).
 --phi 20 (phi = psi = 20 deg, associated flow, on the case's plane-strain-flow cone, which for
-  psi = phi is the one that matches Mohr-Coulomb in plane strain; to 14 mm of settlement, 7 % of B): Prandtl-Reissner q_u = c N_c with
-  N_c = (N_q - 1) cot(phi), N_q = exp(pi tan phi) tan^2(45 deg + phi/2), so N_c = 14.83.
-  1. the limit pressure, the largest 1-mm mean of q/c (the load peaks at 10-12 mm and then
-     falls slowly, docs/validation.md), lies within --tol of 14.83 (the long tests: 15 %);
+  psi = phi matches Mohr-Coulomb in plane strain; to 14 mm of settlement, 7 % of B):
+  Prandtl-Reissner q_u = c N_c (reissner_nc below), N_c = 14.83.
+  1. the limit pressure, the largest 1-mm mean of q/c (the load peaks at 7-10 mm and then
+     falls, docs/validation.md), lies within --tol of 14.83 (the long tests: 15 %);
   2. the peak is a peak of the curve and not its last point: at least one later 1-mm mean
      (the load has stopped rising before the run ends).
 Prints every figure; exits 1 if a check fails.
