@@ -204,6 +204,12 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.02 --tol 0.15)
     set_tests_properties(footing_prandtl PROPERTIES LABELS validation)
+    # The same with the wall stress's shear traction (wall_shear="equilibrium"), which must stay
+    # inside the yield cone at the footing's corners (soil/wall_shear.hpp).
+    add_test(NAME footing_prandtl_wall_shear
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
+              $<TARGET_FILE:talus> --dp 0.02 --tol 0.15 --set wall_shear=equilibrium)
+    set_tests_properties(footing_prandtl_wall_shear PROPERTIES LABELS verification)
     add_test(NAME footing_prandtl_bdp20
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.01 --tol 0.10)

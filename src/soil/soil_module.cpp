@@ -346,9 +346,11 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
           for (int c = 0; c < 6; ++c) cross[c] = ssd[c] / sw - (ss.c[c] / sw) * m;
           Vec<D> div_t;
           const Vec<D>& n = normal[w];
-          if (soil::tangential_stress_divergence<D>(n, cov, cross, min_var, div_t))
-            sigw = add_scaled(sigw, 1.0,
-                              soil::wall_shear_term<D>(n, gravity - acc_s[w], srr.dot(n) / sw, m.dot(n), div_t));
+          if (soil::tangential_stress_divergence<D>(n, cov, cross, min_var, div_t)) {
+            const Sym3 shear =
+                soil::wall_shear_term<D>(n, gravity - acc_s[w], srr.dot(n) / sw, m.dot(n), div_t);
+            sigw = add_scaled(sigw, soil::admissible_shear_fraction(sigw, shear, dp_), shear);
+          }
         }
       } else {
         // The wall normal comes from the shape that made the wall (gencase). A normal taken

@@ -21,6 +21,12 @@
 //   tau = rho_rn (a - g)_t - r_n (div_t sigma)_t,    delta sigma = tau (x) n + n (x) tau,
 //
 // so that delta sigma n = tau (tau . n = 0). The normal part stays Adami's.
+//
+// The Taylor step assumes a stress field that is smooth across the kernel. At the edge of a
+// loaded body (a footing's corner) it is not: the fit along the wall sees the jump from the
+// loaded soil below the body to the free surface beside it, and the step can carry the wall
+// stress outside the yield cone, which no soil stress can be. The term is therefore scaled back
+// to the cone (admissible_shear_fraction), as the soil's own stress is.
 #pragma once
 #include <Eigen/Dense>
 #include <algorithm>
@@ -28,6 +34,7 @@
 #include <cmath>
 
 #include "core/vec.hpp"
+#include "soil/drucker_prager.hpp"
 
 namespace talus::soil {
 
@@ -91,6 +98,26 @@ Sym3 wall_shear_term(const Vec<D>& n, const Vec<D>& g_minus_a, double rho_rn, do
   for (int a = 0; a < D; ++a)
     for (int b = a; b < D; ++b) out.c[kSymIndex[a][b]] = tau[a] * n[b] + n[a] * tau[b];
   return out;
+}
+
+// The largest lambda in [0, 1] for which sigma0 + lambda dsig lies inside the Drucker-Prager cone
+// f = alpha_phi I1 + sqrt(J2) - k_c <= 0 (seed Eq. 7), for a trace-free dsig (the shear term:
+// tau . n = 0), which leaves I1 as it is. Then J2(sigma0 + lambda dsig) = J2(sigma0)
+// + lambda s0 : dsig + lambda^2 dsig : dsig / 2, and lambda is the root of J2 = (k_c - alpha_phi
+// I1)^2. 1 where the whole term is admissible, 0 where sigma0 is already on or outside the cone.
+inline double admissible_shear_fraction(const Sym3& sigma0, const Sym3& dsig, const DpConstants& dp) {
+  const double r = dp.k_c - dp.alpha_phi * invariant_I1(sigma0);
+  if (r <= 0) return 0.0;
+  const double j2_0 = invariant_J2(sigma0);
+  const double c = j2_0 - r * r;
+  if (c >= 0) return 0.0;
+  const double a = 0.5 * ddot(dsig, dsig);
+  const double b = ddot(deviator(sigma0), dsig);
+  if (a + b + c <= 0) return 1.0;  // J2 at lambda = 1 within the cone
+  // Here a > 0 (a = 0 means dsig = 0, so b = 0 and a + b + c = c < 0), and the quadratic runs
+  // from c < 0 at lambda = 0 to a + b + c > 0 at 1: its larger root lies in (0, 1).
+  const double lambda = (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a);
+  return std::clamp(lambda, 0.0, 1.0);
 }
 
 }  // namespace talus::soil

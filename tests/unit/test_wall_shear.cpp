@@ -14,6 +14,7 @@ namespace {
 using talus::Sym3;
 using talus::Vec;
 using talus::kSymIndex;
+using talus::soil::admissible_shear_fraction;
 using talus::soil::tangential_stress_divergence;
 using talus::soil::wall_shear_term;
 
@@ -175,6 +176,41 @@ TEST(WallShear, InfiniteSlopeFloor3D) {
     const int c = kSymIndex[a][1];
     EXPECT_NEAR(mom.ss.c[c] / mom.sw + ws.shear.c[c], exact.c[c], 1e-12 * kRho * kG * top) << "component " << c;
   }
+}
+
+// The shear term scaled back to the cone: with phi = 30 deg, psi = 0 in plane strain under flow
+// (alpha_phi = sin phi / 3, k_c = 0) and an isotropic sigma0 = -p I, a shear tau on the floor
+// is admissible up to tau = p sin phi (sqrt J2 = tau, I1 = -3 p). The fraction must stop the
+// term exactly there, keep a term that stays inside whole, and add nothing to a stress that is
+// already on the cone or in tension without cohesion.
+TEST(WallShear, ShearTermScaledBackToTheCone) {
+  const talus::soil::DpConstants dp =
+      talus::soil::dp_constants(0.0, talus::soil::deg_to_rad(30.0), 0.0, talus::soil::DpFit::PlaneStrainFlow);
+  ASSERT_NEAR(dp.alpha_phi, 0.5 / 3.0, 1e-12);
+  const double p = 1000.0;
+  Sym3 sigma0;
+  sigma0.c[0] = sigma0.c[1] = sigma0.c[2] = -p;
+  auto shear = [](double tau) {
+    Sym3 s;
+    s.c[kSymIndex[0][1]] = tau;
+    return s;
+  };
+  EXPECT_EQ(admissible_shear_fraction(sigma0, shear(0.4 * p), dp), 1.0);
+  const double lambda = admissible_shear_fraction(sigma0, shear(p), dp);
+  EXPECT_NEAR(lambda, 0.5, 1e-12);  // sin 30 deg = 0.5 of the unit ratio
+  Sym3 on = sigma0;
+  on.c[kSymIndex[0][1]] = lambda * p;
+  EXPECT_NEAR(talus::soil::yield_f(on, dp), 0.0, 1e-9 * p);
+  // On the cone already: nothing more. In tension with c = 0: nothing.
+  EXPECT_EQ(admissible_shear_fraction(on, shear(0.1 * p), dp), 0.0);
+  Sym3 tension;
+  tension.c[0] = tension.c[1] = tension.c[2] = 10.0;
+  EXPECT_EQ(admissible_shear_fraction(tension, shear(0.1 * p), dp), 0.0);
+  // A term that first lowers J2 (opposite to the shear there) may run further than the cone's
+  // radius from the isotropic state: from tau0 = 0.3 p, a term of -1.2 p stops at -0.5 p.
+  Sym3 pre = sigma0;
+  pre.c[kSymIndex[0][1]] = 0.3 * p;
+  EXPECT_NEAR(admissible_shear_fraction(pre, shear(-1.2 * p), dp), 0.8 / 1.2, 1e-12);
 }
 
 }  // namespace
