@@ -31,7 +31,8 @@ talus_gtest(unit_tests unit
   unit/test_dem_laws.cpp)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
-    unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp)
+    unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp
+    unit/test_soil_models.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_rigid_gencase.cpp)

@@ -14,7 +14,7 @@
   <materials>
     <soil name="rods" rho="2650" E="0.84e6" nu="0.3" c="0" phi="19.8" psi="0"
           plasticity="bui-rate" visco="0.1" k0="jaky"
-          friction="mu-i" grain_d="0.0012" dmu="0.26" i0="0.279"/>
+          model="mu-i" grain_d="0.0012" dmu="0.26" i0="0.279"/>
     <wall name="floor" slip="noslip"/>
     <wall name="backwall" slip="noslip"/>
   </materials>

@@ -2,5 +2,11 @@
 add_library(talus_soil_laws STATIC drucker_prager.cpp)
 target_link_libraries(talus_soil_laws PUBLIC talus_core)
 
-add_library(talus_module_soil STATIC soil_params.cpp soil_module.cpp)
-target_link_libraries(talus_module_soil PUBLIC talus_soil_laws)
+# The <soil> parameters and the constitutive models, each registered by name
+# (soil/soil_model.hpp).
+add_library(talus_soil_models STATIC soil_params.cpp soil_model.cpp models/builtin_models.cpp
+            models/stress_update.cpp models/drucker_prager_models.cpp models/mu_i.cpp)
+target_link_libraries(talus_soil_models PUBLIC talus_soil_laws)
+
+add_library(talus_module_soil STATIC soil_module.cpp)
+target_link_libraries(talus_module_soil PUBLIC talus_soil_models)

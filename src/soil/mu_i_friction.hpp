@@ -1,5 +1,5 @@
 // Rate-dependent friction of dense granular flow, the mu(I) law of Jop, Forterre & Pouliquen
-// 2006 (Nature 441:727), as an option of the Drucker-Prager soil (friction="mu-i",
+// 2006 (Nature 441:727), as an option of the Drucker-Prager soil (model="mu-i",
 // docs/case-format.md). The friction coefficient grows with the inertial number
 //   I = |gamma_dot| d / sqrt(p / rho_s),   |gamma_dot| = sqrt(2 e_dot : e_dot), e_dot = dev(eps_dot)
 // (|gamma_dot| is the shear rate of a simple shear), from its static value at I = 0 to

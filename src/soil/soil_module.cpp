@@ -16,7 +16,6 @@
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
 #include "soil/hourglass.hpp"
-#include "soil/mu_i_friction.hpp"
 #include "soil/rock_barrier.hpp"
 #include "soil/wall_shear.hpp"
 
@@ -122,6 +121,7 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     if (sim.materials[m].module == name()) mat = static_cast<int>(m);
   if (mat < 0) throw InputError("soil/drucker-prager: no <soil> material in the case");
   p_ = parse_soil(sim.materials[mat].xml(), sim.constants);
+  model_ = p_.model.get();
   // The geostatic start is checked against the strength at t = 0.
   srf_now_ = 0;
   select_strength(0.0);
@@ -191,19 +191,9 @@ void SoilModule<D>::log_config(std::ostream& os) const {
      << "  rho = " << p_.rho << " kg/m^3, E = " << p_.E << " Pa, nu = " << p_.nu
      << " (K = " << el_.K << " Pa, G = " << el_.G << " Pa, P-wave speed " << cp_ << " m/s)\n"
      << "  c = " << p_.c << " Pa, phi = " << p_.phi * 180 / kPi << " deg, psi = "
-     << p_.psi * 180 / kPi << " deg\n"
-     << "  Drucker-Prager cone = " << soil::dp_fit_name(dp_.fit) << ": alpha_phi = " << dp_.alpha_phi
-     << ", k_c = " << dp_.k_c << " Pa, alpha_psi = " << dp_.alpha_psi << "\n"
-     << "  plasticity = " << plasticity_name(p_.plasticity) << "\n"
-     << "  friction = "
-     << (p_.mu_i ? "mu-i (Jop et al. 2006): tan phi = mu_s + dmu / (1 + I0 / I), I = |gamma_dot| d / "
-                   "sqrt(p / rho), mu_s = tan phi = " + std::to_string(std::tan(p_.phi)) +
-                       ", dmu = " + std::to_string(p_.mu_i_params.dmu) + ", I0 = " +
-                       std::to_string(p_.mu_i_params.I0) + ", d = " +
-                       std::to_string(p_.mu_i_params.d) + " m; the cone follows phi(I) per particle"
-                 : std::string("constant"))
-     << "\n"
-     << "  artificial viscosity alpha = " << p_.visco << ", beta = " << p_.visco_beta
+     << p_.psi * 180 / kPi << " deg\n";
+  model_->log_config(os);
+  os << "  artificial viscosity alpha = " << p_.visco << ", beta = " << p_.visco_beta
      << " (on the P-wave speed)\n"
      << "  artificial stress eps = " << p_.art_eps << ", n = " << art_n_
      << (p_.art_n > 0 ? "" : " (W(0)/W(dp))") << "\n"
@@ -809,9 +799,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   // Bui & Fukagawa: damping force -c_d v with c_d = xi sqrt(E / (rho h^2)).
   const double c_d = damp ? p_.damping * std::sqrt(p_.E / (p_.rho * h * h)) : 0.0;
   double dt_min = std::numeric_limits<double>::infinity();
-  const bool mu_i = p_.mu_i;
-  const double mu_s = std::tan(p_.phi);
-  if (mu_i) dp_i_.resize(n);
+  soil::SoilModel& model = *model_;
+  model.begin_rates(n);
 #pragma omp parallel for schedule(static) reduction(min : dt_min)
   for (std::size_t i = 0; i < n; ++i) {
     Vec<D> ai = gravity - c_d * v[i];
@@ -834,23 +823,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
     if (hg) gradv_[i] = renormalised_gradient(Lm, i, nt);
     const Sym3 eps_dot = soil::strain_rate(Lm);
     const soil::Spin3 omega = soil::spin_rate(Lm);
-    Sym3 ds;
-    if (mu_i) {
-      // phi(I) from the shear rate and the mean pressure of this evaluation (mu_i_friction.hpp).
-      const double I = soil::inertial_number(soil::shear_rate(eps_dot), -sig[i].trace() / 3.0,
-                                             p_.mu_i_params.d, p_.rho);
-      dp_i_[i] = soil::dp_constants_at_friction(p_.c, soil::mu_of_I(mu_s, p_.mu_i_params, I),
-                                                dp_.alpha_psi, p_.fit);
-    }
-    if (p_.plasticity == SoilPlasticity::BuiRate) {
-      const soil::DpRate r =
-          soil::bui_plastic_rate(sig[i], eps_dot, omega, cone_of(i), el_.K, el_.G);
-      ds = r.dsigma_dt;
-      lambda_dot_[i] = r.lambda_dot;
-    } else {
-      ds = soil::jaumann_elastic_rate(sig[i], eps_dot, omega, el_.K, el_.G);
-      lambda_dot_[i] = 0;
-    }
+    double lambda_dot = 0;
+    Sym3 ds = model.stress_rate(i, sig[i], eps_p_[i], eps_dot, omega, lambda_dot);
+    lambda_dot_[i] = lambda_dot;
     if (diffuse) ds = add_scaled(ds, 1.0, Dfi);
     dstress_[i] = ds;
     // Monaghan & Kos 1999 criteria on the P-wave speed (docs/case-format.md).
@@ -880,16 +855,6 @@ std::string SoilModule<D>::dt_limiter() const {
 }
 
 template <int D>
-double SoilModule<D>::admissible(Sym3& sigma, const soil::DpConstants& dp) const {
-  const soil::DpReturnMode mode = p_.plasticity == SoilPlasticity::ReturnConsistent
-                                      ? soil::DpReturnMode::Consistent
-                                      : soil::DpReturnMode::BuiScaling;
-  const soil::DpReturn r = soil::return_map(sigma, dp, el_.K, el_.G, mode);
-  sigma = r.sigma;
-  return r.deps_eq;
-}
-
-template <int D>
 void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
   grid_.moved(0.5 * dt, g_.vel());
@@ -897,11 +862,13 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
   const std::size_t n = g_.size();
+  model_->begin_update(n);
+  const soil::SoilModel& model = *model_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_n_[i] = stress_[i];
     stress_[i] = add_scaled(stress_[i], 0.5 * dt, dstress_[i]);
-    admissible(stress_[i], cone_of(i));
+    model.admissible(i, stress_[i], eps_p_[i]);
   }
 }
 
@@ -912,14 +879,14 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
-  // |dg/dsigma| for the rate form's plastic strain: g = alpha_psi I1 + sqrt(J2) gives
-  // dg/dsigma = alpha_psi I + s/(2 sqrt J2), whose squared norm is 3 alpha_psi^2 + 1/2.
-  const double flow_norm = std::sqrt(2.0 / 3.0 * (3 * dp_.alpha_psi * dp_.alpha_psi + 0.5));
+  const double flow_norm = model_->flow_norm();
   const std::size_t n = g_.size();
+  model_->begin_update(n);
+  const soil::SoilModel& model = *model_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_[i] = add_scaled(stress_n_[i], dt, dstress_[i]);
-    eps_p_[i] += admissible(stress_[i], cone_of(i)) + lambda_dot_[i] * dt * flow_norm;
+    eps_p_[i] += model.admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm;
   }
 }
 

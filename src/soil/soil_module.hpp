@@ -5,7 +5,7 @@
 //                                    + f_ij^n (R_i + R_j)) . grad_i W_ij + g
 //   stress      Jaumann rate of the strain rate and spin from the SPH velocity gradient
 //               L_i = -sum_j V_j v_ij (x) grad_i W_ij, with Drucker-Prager plasticity
-//               (soil/drucker_prager.hpp; three modes, SoilPlasticity)
+//               (a registered constitutive model, soil/soil_model.hpp)
 // with Monaghan artificial viscosity on the P-wave speed, Gray-Monaghan artificial stress,
 // optional hourglass control (soil/hourglass.hpp), optional stress diffusion with the lithostatic part removed (Feng et al. 2021), K0 initial
 // stress and optional velocity damping for a settling stage. Walls are solid particles whose
@@ -18,6 +18,7 @@
 #include "core/module.hpp"
 #include "core/pair_loop.hpp"
 #include "soil/artificial_stress_factor.hpp"
+#include "soil/soil_model.hpp"
 #include "soil/soil_params.hpp"
 
 namespace talus {
@@ -69,17 +70,13 @@ class SoilModule final : public Module<D> {
   // The velocity gradient the hourglass control keeps for particle i (soil_module.cpp).
   std::array<double, D * D> renormalised_gradient(const Eigen::Matrix3d& L, std::size_t i,
                                                   int nt) const;
-  // Returns the stress to admissible on the cone dp and gives the equivalent plastic strain
-  // increment.
-  double admissible(Sym3& sigma, const soil::DpConstants& dp) const;
-  // The cone of particle i: dp_, or with friction="mu-i" its own from the last rates (dp_i_).
-  const soil::DpConstants& cone_of(std::size_t i) const {
-    return dp_i_.size() == g_.size() ? dp_i_[i] : dp_;
-  }
-  // The cone in force at time t (SoilParams::srf_at: strength reduction).
+  // The cone in force at time t (SoilParams::srf_at: strength reduction), set in the model.
   void select_strength(double t) {
     const double f = p_.srf_at(t);
-    if (f != srf_now_) dp_ = p_.dp_reduced(srf_now_ = f);
+    if (f != srf_now_) {
+      model_->set_strength_factor(srf_now_ = f);
+      dp_ = model_->cone();
+    }
   }
 
   ParticleSet<D> g_{"soil"};
@@ -128,11 +125,9 @@ class SoilModule final : public Module<D> {
 #endif
 
   SoilParams p_;
-  soil::DpConstants dp_;       // in force now (select_strength)
+  soil::SoilModel* model_ = nullptr;  // p_.model: the constitutive model (soil/soil_model.hpp)
+  soil::DpConstants dp_;       // the model's cone in force now (select_strength)
   double srf_now_ = 0;         // the strength reduction factor dp_ has
-  // friction="mu-i": each particle's cone at its inertial number, set by rates and used by the
-  // return mapping of the step that follows; empty otherwise.
-  std::vector<soil::DpConstants> dp_i_;
   soil::ElasticModuli el_;
   double cp_ = 0;        // P-wave speed
   double art_n_ = 0;     // artificial stress exponent used

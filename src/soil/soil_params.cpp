@@ -3,16 +3,9 @@
 #include <cmath>
 #include <limits>
 
-namespace talus {
+#include "soil/soil_model.hpp"
 
-const char* plasticity_name(SoilPlasticity p) {
-  switch (p) {
-    case SoilPlasticity::BuiRate: return "bui-rate";
-    case SoilPlasticity::ReturnBui: return "return-bui";
-    case SoilPlasticity::ReturnConsistent: return "return-consistent";
-  }
-  return "?";
-}
+namespace talus {
 
 double SoilParams::p_wave_speed() const {
   const auto m = moduli();
@@ -48,11 +41,6 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   p.phi = soil::deg_to_rad(phi_deg);
   p.psi = soil::deg_to_rad(psi_deg);
   p.fit = soil::dp_fit_from_name(e.choice("cone", "plane-strain", {"plane-strain", "plane-strain-flow", "outer", "inner"}));
-  const std::string pl =
-      e.choice("plasticity", "bui-rate", {"bui-rate", "return-bui", "return-consistent"});
-  p.plasticity = pl == "bui-rate"     ? SoilPlasticity::BuiRate
-                 : pl == "return-bui" ? SoilPlasticity::ReturnBui
-                                      : SoilPlasticity::ReturnConsistent;
   p.visco = e.num_in("visco", 0.1, 0, 10);
   p.visco_beta = e.num_in("visco_beta", 0.0, 0, 10);
   // Artificial stress is for cohesive soil: a cohesionless soil cannot carry tension at all
@@ -95,15 +83,18 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   p.srf = e.num_in("srf", 1.0, 0, inf, true);
   p.srf_from = e.num_in("srf_from", 0.0, 0, inf);
   p.srf_ramp = e.num_in("srf_ramp", 0.0, 0, inf);
-  p.mu_i = e.choice("friction", "constant", {"constant", "mu-i"}) == "mu-i";
-  if (p.mu_i) {
-    p.mu_i_params.d = e.num_in("grain_d", std::nullopt, 0, inf, true);
-    p.mu_i_params.dmu = e.num_in("dmu", std::nullopt, 0, 10);
-    p.mu_i_params.I0 = e.num_in("i0", std::nullopt, 0, inf, true);
-    // The reduced strength of a sweep and a friction that moves with the flow would each
-    // change phi; Talus does not combine them.
-    if (p.srf != 1) e.fail("friction=\"mu-i\" cannot be combined with a strength reduction (srf)");
+  if (e.has("friction"))
+    e.fail("attribute 'friction': the mu(I) friction is a model now, model=\"mu-i\" (a constant friction is "
+           "the default model, drucker-prager)");
+  // The constitutive model last: its factory may check the settings above (mu-i refuses srf).
+  p.model_name = e.str("model", "drucker-prager");
+  const soil::SoilModelType* type = soil::find_soil_model(p.model_name);
+  if (!type) {
+    std::string names;
+    for (const auto& n : soil::soil_model_names()) names += (names.empty() ? "" : ", ") + n;
+    e.fail("attribute 'model': \"" + p.model_name + "\" is not one of: " + names);
   }
+  p.model = type->make(p, e);
   e.only_children({});
   e.finish();
   return p;

@@ -5,17 +5,14 @@
 
 #include "core/config.hpp"
 #include "core/xml_elem.hpp"
+#include <memory>
+
 #include "soil/drucker_prager.hpp"
-#include "soil/mu_i_friction.hpp"
 
 namespace talus {
-
-enum class SoilPlasticity {
-  BuiRate,           // "bui-rate": Bui 2008 rate form, then tension cracking + scaling
-  ReturnBui,         // "return-bui": elastic Jaumann trial, then tension cracking + scaling
-  ReturnConsistent,  // "return-consistent": elastic trial, closest-point return
-};
-const char* plasticity_name(SoilPlasticity p);
+namespace soil {
+class SoilModel;
+}
 
 enum class K0Mode { None, Jaky, Given };
 
@@ -28,7 +25,10 @@ struct SoilParams {
   double phi = 0;       // friction angle (rad)
   double psi = 0;       // dilatancy angle (rad)
   soil::DpFit fit = soil::DpFit::PlaneStrain;
-  SoilPlasticity plasticity = SoilPlasticity::BuiRate;
+  // The constitutive model (<soil model="...">, soil/soil_model.hpp), made by its registered
+  // factory from the element; each parse makes its own.
+  std::string model_name = "drucker-prager";
+  std::shared_ptr<soil::SoilModel> model;
   double visco = 0.1;       // Monaghan artificial viscosity alpha (the seed paper's 0.1)
   double visco_beta = 0.0;  // and beta (the seed paper's 0)
   double art_eps = 0;       // artificial stress epsilon (Gray et al. 2001); 0 = off
@@ -57,10 +57,6 @@ struct SoilParams {
   double srf = 1;
   double srf_from = 0;
   double srf_ramp = 0;
-  // friction="mu-i": tan(phi) grows with the inertial number (soil/mu_i_friction.hpp); off
-  // ("constant") by default.
-  bool mu_i = false;
-  soil::MuIParams mu_i_params;
 
   double srf_at(double t) const;
   soil::DpConstants dp_reduced(double factor) const;

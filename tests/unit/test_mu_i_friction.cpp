@@ -60,7 +60,7 @@ TEST(MuIFriction, MuOfIGoesFromStaticToLimit) {
 }
 
 TEST(MuIFriction, ConeAtRestIsTheMaterialsCone) {
-  // friction="mu-i" fits the cone to phi(I) = atan(mu(I)) with the material's own rule; at I = 0
+  // model="mu-i" fits the cone to phi(I) = atan(mu(I)) with the material's own rule; at I = 0
   // it is the constant-friction cone to round-off, and it widens with I.
   const double phi = 19.8 * M_PI / 180, mu_s = std::tan(phi);
   for (DpFit fit : {DpFit::PlaneStrain, DpFit::PlaneStrainFlow, DpFit::Outer, DpFit::Inner}) {

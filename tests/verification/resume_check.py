@@ -31,7 +31,7 @@ CASES = {
     # must resume too.
     "soil": ("tcase1_granular_collapse_E084_constphi.xml",
              {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"', 'radius="0.003"': 'radius="0.01"'}),
-    # T-Case 1 with friction="mu-i": each particle's cone comes from the state at the start of
+    # T-Case 1 with model="mu-i": each particle's cone comes from the state at the start of
     # the step, so it must resume as well.
     "soil_mu_i": ("tcase1_granular_collapse_E084_mu_i.xml",
                   {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"', 'radius="0.003"': 'radius="0.01"'}),

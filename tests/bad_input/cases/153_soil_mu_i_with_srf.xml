@@ -1,10 +1,10 @@
-<!-- expect: <soil>: friction="mu-i" cannot be combined with a strength reduction (srf) -->
+<!-- expect: <soil>: model="mu-i" cannot be combined with a strength reduction (srf) -->
 <!-- expect-line: 7 -->
 <!-- mu(I) friction and a strength reduction -->
 <talus version="1" name="base" dim="2">
   <constants dp="0.1" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
-    <soil name="water" rho="2000" E="1e7" nu="0.3" c="0" phi="30" psi="0" friction="mu-i" grain_d="0.001" dmu="0.26" i0="0.279" srf="1.5"/>
+    <soil name="water" rho="2000" E="1e7" nu="0.3" c="0" phi="30" psi="0" model="mu-i" grain_d="0.001" dmu="0.26" i0="0.279" srf="1.5"/>
     <wall name="tank" slip="noslip"/>
   </materials>
   <geometry>

@@ -1,6 +1,6 @@
 <!-- expect: <soil>: unknown attribute 'dmu' -->
 <!-- expect-line: 7 -->
-<!-- dmu without friction=mu-i -->
+<!-- dmu without model=mu-i -->
 <talus version="1" name="base" dim="2">
   <constants dp="0.1" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>

@@ -4,7 +4,7 @@
 <talus version="1" name="base" dim="2">
   <constants dp="0.1" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
-    <soil name="water" rho="2000" E="1e7" nu="0.3" c="0" phi="30" psi="0" friction="mu-i" grain_d="0.001" dmu="0.26" i0="0"/>
+    <soil name="water" rho="2000" E="1e7" nu="0.3" c="0" phi="30" psi="0" model="mu-i" grain_d="0.001" dmu="0.26" i0="0"/>
     <wall name="tank" slip="noslip"/>
   </materials>
   <geometry>
