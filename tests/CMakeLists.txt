@@ -32,7 +32,7 @@ talus_gtest(unit_tests unit
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
     unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp
-    unit/test_soil_models.cpp)
+    unit/test_soil_models.cpp unit/test_strain_softening.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_rigid_gencase.cpp)
@@ -152,6 +152,17 @@ if("soil" IN_LIST TALUS_MODULES)
   # The thin layer (H/dp = 8, dp 10 mm, no hourglass control) with wall_shear="equilibrium"
   # stands at beta_c - 2 deg; with Adami's isotropic wall stress alone its first row sits on the
   # cone and the layer flows (docs/validation.md, "The infinite slope, periodic"). About 3 s.
+  # The phi = 30 deg column: at dp 4 mm against the dp 1 mm figures (CI, about 30 s), and the
+  # convergence from dp 4 to 2 to 1 mm (long, about 30 min; fails on the run-out, which does
+  # not converge: docs/validation.md).
+  add_test(NAME column_phi30_dp4mm
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/column_phi30_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(column_phi30_dp4mm PROPERTIES LABELS verification)
+  add_test(NAME column_phi30_convergence
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/column_phi30_check.py
+            $<TARGET_FILE:talus> --dps 0.004,0.002,0.001)
+  set_tests_properties(column_phi30_convergence PROPERTIES LABELS long)
   add_test(NAME infinite_slope_wall_shear_hdp8
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
             $<TARGET_FILE:talus> --only below --dp 0.01 --hourglass 0 --tmax 0.6 --wall-shear equilibrium)
@@ -210,7 +221,7 @@ if("soil" IN_LIST TALUS_MODULES)
     add_test(NAME footing_prandtl_wall_shear
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.02 --tol 0.15 --set wall_shear=equilibrium)
-    set_tests_properties(footing_prandtl_wall_shear PROPERTIES LABELS verification)
+    set_tests_properties(footing_prandtl_wall_shear PROPERTIES LABELS validation)
     add_test(NAME footing_prandtl_bdp20
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.01 --tol 0.10)

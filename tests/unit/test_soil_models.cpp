@@ -5,6 +5,7 @@
 #include <tinyxml2.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -13,7 +14,9 @@
 #include "core/xml_elem.hpp"
 #include "soil/mu_i_friction.hpp"
 #include "soil/soil_model.hpp"
+#include "soil/models/dp_softening.hpp"
 #include "soil/soil_params.hpp"
+#include "soil/strain_softening.hpp"
 
 namespace {
 
@@ -42,6 +45,7 @@ TEST(SoilModels, RegistryNamesAndDefault) {
   const auto names = talus::soil::soil_model_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "drucker-prager"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "mu-i"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "drucker-prager-softening"), names.end());
   EXPECT_EQ(talus::soil::find_soil_model("mohr-coulomb"), nullptr);
   const auto p = parse("");
   ASSERT_TRUE(p.model);
@@ -143,6 +147,79 @@ TEST(SoilModels, MuIFrictionConePerParticle) {
   EXPECT_THROW(m.set_strength_factor(1.5), talus::RunError);
   EXPECT_THROW(parse("model=\"mu-i\" grain_d=\"0.001\" dmu=\"0.26\" i0=\"0.279\" srf=\"1.5\""),
                talus::InputError);
+}
+
+// Strain softening: the peak cone at eps_p = 0, the residual one from eps_soft_end, the cone of
+// c(eps_p), phi(eps_p) between; a strength reduction divides both.
+TEST(SoilModels, SofteningConeFollowsPlasticStrain) {
+  auto p = parse("model=\"drucker-prager-softening\" c_res=\"1000\" phi_res=\"20\" eps_soft_start=\"0.01\" "
+                 "eps_soft_end=\"0.11\"");
+  SoilModel& m = *p.model;
+  EXPECT_EQ(m.name(), "drucker-prager-softening");
+  const auto& sm = dynamic_cast<const talus::soil::DruckerPragerSoftening&>(m);
+  const DpConstants peak = p.dp_reduced(1.0);
+  EXPECT_EQ(m.cone().k_c, peak.k_c);
+  EXPECT_NEAR(sm.cone_at(0.005).k_c, peak.k_c, 1e-9 * peak.k_c);
+  const DpConstants res = talus::soil::dp_constants(1000, talus::soil::deg_to_rad(20), 0, p.fit);
+  EXPECT_NEAR(sm.cone_at(0.5).k_c, res.k_c, 1e-9 * res.k_c);
+  EXPECT_NEAR(sm.cone_at(0.5).alpha_phi, res.alpha_phi, 1e-12);
+  const DpConstants mid = talus::soil::dp_constants(3000, talus::soil::deg_to_rad(25), 0, p.fit);
+  EXPECT_NEAR(sm.cone_at(0.06).k_c, mid.k_c, 1e-9 * mid.k_c);
+  EXPECT_NEAR(sm.cone_at(0.06).alpha_phi, mid.alpha_phi, 1e-12);
+  // A stress inside the peak cone but outside the residual one is returned only when softened.
+  Sym3 s = iso(-20000);
+  s.c[3] = 0.5 * ((peak.k_c - peak.alpha_phi * s.trace()) + (res.k_c - res.alpha_phi * s.trace()));
+  Sym3 a = s, b = s;
+  EXPECT_EQ(m.admissible(0, a, 0.0), 0.0);
+  EXPECT_GT(m.admissible(0, b, 1.0), 0.0);
+  EXPECT_NEAR(talus::soil::yield_f(b, res), 0.0, 1e-9 * res.k_c);
+  m.set_strength_factor(2.0);
+  const DpConstants res2 = talus::soil::dp_constants_at_friction(500, std::tan(talus::soil::deg_to_rad(20)) / 2,
+                                                                 0.0, p.fit);
+  EXPECT_NEAR(sm.cone_at(1.0).k_c, res2.k_c, 1e-9 * res2.k_c);
+  EXPECT_THROW(parse("model=\"drucker-prager-softening\" c_res=\"9000\" phi_res=\"20\" eps_soft_end=\"0.1\""),
+               talus::InputError);  // c_res above the peak c
+  EXPECT_THROW(parse("model=\"drucker-prager-softening\" c_res=\"100\" phi_res=\"20\""), talus::InputError);
+}
+
+// A material point sheared at a constant rate to large strain (simple shear at constant volume,
+// gamma_dot = 1/s, to gamma = 0.6, explicit steps of 1e-5 s as the soil module takes them: the
+// rate, the update, the return). Once it yields, its strength sqrt(J2) must follow the law's
+// k_c(eps_p) - alpha_phi(eps_p) I1 at its own plastic strain within 1 % all the way from the
+// peak to the residual, and reach the residual.
+TEST(SoilModels, SofteningPointShearedFollowsTheLawFromPeakToResidual) {
+  auto p = parse("model=\"drucker-prager-softening\" c_res=\"1000\" phi_res=\"20\" eps_soft_start=\"0.02\" "
+                 "eps_soft_end=\"0.2\"");
+  SoilModel& m = *p.model;
+  const auto& sm = dynamic_cast<const talus::soil::DruckerPragerSoftening&>(m);
+  const double gdot = 1.0, dt = 1e-5;
+  Sym3 eps_dot;
+  eps_dot.c[3] = 0.5 * gdot;  // d/dx of v_x = gdot y: L_xy = gdot
+  Spin3 w{};
+  w.xy = 0.5 * gdot;            // omega_xy = (L_xy - L_yx) / 2
+  Sym3 sigma = iso(-50000);
+  double eps_p = 0, worst = 0, worst_at = 0;
+  bool yielded = false;
+  const double fn = m.flow_norm();
+  for (int k = 0; k < 60000; ++k) {
+    double ld = 0;
+    const Sym3 ds = m.stress_rate(0, sigma, eps_p, eps_dot, w, ld);
+    for (int c = 0; c < 6; ++c) sigma.c[c] += dt * ds.c[c];
+    eps_p += m.admissible(0, sigma, eps_p) + ld * dt * fn;
+    const DpConstants cone = sm.cone_at(eps_p);
+    const double strength = cone.k_c - cone.alpha_phi * sigma.trace();
+    const double err = std::sqrt(talus::soil::invariant_J2(sigma)) / strength - 1;
+    if (ld > 0) yielded = true;
+    if (yielded && std::abs(err) > std::abs(worst)) {
+      worst = err;
+      worst_at = eps_p;
+    }
+  }
+  std::printf("measured: eps_p at gamma 0.6 = %.4f; worst sqrt(J2) against the law %+.3e at eps_p %.4f\n",
+              eps_p, worst, worst_at);
+  EXPECT_TRUE(yielded);
+  EXPECT_GT(eps_p, 0.2);  // the residual reached
+  EXPECT_LT(std::abs(worst), 0.01);
 }
 
 }  // namespace

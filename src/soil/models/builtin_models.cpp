@@ -4,10 +4,12 @@ namespace talus::soil {
 
 void register_drucker_prager_model();  // drucker_prager_models.cpp
 void register_mu_i_model();            // mu_i.cpp
+void register_dp_softening_model();    // dp_softening.cpp
 
 void register_builtin_soil_models() {
   register_drucker_prager_model();
   register_mu_i_model();
+  register_dp_softening_model();
 }
 
 }  // namespace talus::soil

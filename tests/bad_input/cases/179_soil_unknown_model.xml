@@ -1,4 +1,4 @@
-<!-- expect: <soil>: attribute 'model': "mohr-coulomb" is not one of: drucker-prager, mu-i -->
+<!-- expect: <soil>: attribute 'model': "mohr-coulomb" is not one of: drucker-prager, drucker-prager-softening, mu-i -->
 <!-- expect-line: 7 -->
 <!-- a soil model that is not registered -->
 <talus version="1" name="base" dim="2">
