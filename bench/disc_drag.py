@@ -30,15 +30,25 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 D, C = 0.2, 1.0e4
 SPEED = 0.01  # m/s
 RANDOLPH_HOULSBY_ROUGH = 11.94
+LENGTH, HEIGHT = 8 * D, 5 * D  # the box, or the channel's period and height (m)
 
 
-def make_case(n, soil_set, travel):
+def make_case(n, soil_set, travel, channel="box"):
     dp = D / n
     attrs = {"name": "clay", "rho": "2000", "E": "1e7", "nu": "0.3", "c": "10000", "phi": "0",
              "psi": "0", "plasticity": "bui-rate", "visco": "0.1", "hourglass": "0.2", "k0": "none"}
     attrs.update(dict(soil_set))
     soil = " ".join('%s="%s"' % kv for kv in attrs.items())
     t = travel / SPEED
+    if channel == "periodic":
+        # A channel periodic along x between no-slip floor and roof, 3 wall layers each: the
+        # soil that the disc pushes ahead can only go round it, as in an unbounded soil.
+        walls = (f'<box material="box" min="0 {-3 * dp!r}" max="{LENGTH!r} 0"/>\n    '
+                 f'<box material="box" min="0 {HEIGHT!r}" max="{LENGTH!r} {HEIGHT + 3 * dp!r}"/>')
+        domain = f'<domain min="0 {-6 * dp!r}" max="{LENGTH!r} {HEIGHT + 6 * dp!r}" periodic="x"/>'
+    else:
+        walls = f'<box material="box" min="0 0" max="{LENGTH!r} {HEIGHT!r}" fill="shell" layers="3"/>'
+        domain = ""
     return f'''<?xml version="1.0" encoding="UTF-8"?>
 <talus version="1" name="disc_drag" dim="2">
   <constants dp="{dp!r}" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 0"/>
@@ -48,10 +58,11 @@ def make_case(n, soil_set, travel):
     <rock name="steel" rho="7800" E="2e11" nu="0.3" slip="noslip" contact="none"/>
   </materials>
   <geometry>
-    <box material="box" min="0 0" max="1.6 1.0" fill="shell" layers="3"/>
-    <box material="clay" min="0 0" max="1.6 1.0"/>
+    {walls}
+    <box material="clay" min="0 0" max="{LENGTH!r} {HEIGHT!r}"/>
     <circle material="steel" name="disc" center="0.6 0.5" radius="{D / 2!r}"/>
   </geometry>
+  {domain}
   <motion>
     <body name="disc">
       <rect duration="{t!r}" vel="{SPEED!r} 0"/>
@@ -63,13 +74,14 @@ def make_case(n, soil_set, travel):
 '''
 
 
-def drag_per_5mm(bodies_csv, travel):
-    """Mean -fx / (c D) over each 5 mm of travel (ux is the disc's displacement)."""
+def drag_per_bin(bodies_csv, travel, bin_m=0.005):
+    """Mean -fx / (c D) over each bin_m of travel (ux is the disc's displacement)."""
     rows = list(csv.DictReader(open(bodies_csv)))
-    k_max = int(round(travel * 1000 / 5))
+    b = 1000 * bin_m
+    k_max = int(round(travel / bin_m))
     means = []
     for k in range(k_max):
-        f = [-float(r["fx"]) / (C * D) for r in rows if 5 * k < 1000 * float(r["ux"]) <= 5 * (k + 1) + 1e-9]
+        f = [-float(r["fx"]) / (C * D) for r in rows if b * k < 1000 * float(r["ux"]) <= b * (k + 1) + 1e-9]
         means.append(sum(f) / len(f) if f else float("nan"))
     return means
 
@@ -78,6 +90,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", default="2,3,4,6,8", help="particles across the disc, D/dp")
     ap.add_argument("--travel", type=float, default=0.04, help="the disc's travel (m), at 10 mm/s")
+    ap.add_argument("--channel", choices=("box", "periodic"), default="box",
+                    help="box: a closed no-slip box; periodic: a channel periodic along x")
+    ap.add_argument("--bin", type=float, default=0.005, help="the table's bins of travel (m)")
+    ap.add_argument("--steady", type=float, default=0.01,
+                    help="the steady value is the mean over this last travel (m), whole bins")
     footing.add_run_args(ap)
     args = ap.parse_args()
     soil_set = footing.soil_settings(args)
@@ -87,7 +104,7 @@ def main():
         d = os.path.join(out, "n%d" % n)
         os.makedirs(d, exist_ok=True)
         case = os.path.join(d, "case.xml")
-        open(case, "w").write(make_case(n, soil_set, args.travel))
+        open(case, "w").write(make_case(n, soil_set, args.travel, args.channel))
         run = os.path.join(d, "run")
         subprocess.run([args.talus, "gencase", case, run, "--force"], check=True,
                        stdout=subprocess.DEVNULL)
@@ -95,14 +112,15 @@ def main():
         subprocess.run([args.talus, "run", run, "--quiet", "--threads", str(args.threads)],
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         wall = time.time() - t0
-        f = drag_per_5mm(os.path.join(run, "bodies.csv"), args.travel)
+        f = drag_per_bin(os.path.join(run, "bodies.csv"), args.travel, args.bin)
         log = open(os.path.join(run, "run.log")).read()
         m = re.search(r"particle-steps/s = ([0-9.eE+]+)", log)
         rate = "%.2f M" % (float(m.group(1)) / 1e6) if m else "?"
-        results.append((n, f, 0.5 * (f[-1] + f[-2]), wall, rate))
+        k = max(1, int(round(args.steady / args.bin)))
+        results.append((n, f, sum(f[-k:]) / k, wall, rate))
     ref = results[-1][2]
-    last = "%.0f-%.0f mm" % (1000 * args.travel - 10, 1000 * args.travel)
-    print("| D/dp | -fx/(c D) per 5 mm of travel | steady (%s) | against the finest | wall (s) | particle-steps/s |" % last)
+    last = "%.0f-%.0f mm" % (1000 * (args.travel - args.steady), 1000 * args.travel)
+    print("| D/dp | -fx/(c D) per %g mm of travel | steady (%s) | against the finest | wall (s) | particle-steps/s |" % (1000 * args.bin, last))
     print("|---|---|---|---|---|---|")
     for n, f, steady, wall, rate in results:
         print("| %d | %s | %.2f | %+.1f %% | %.0f | %s |" % (
