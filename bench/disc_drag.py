@@ -4,7 +4,9 @@ rock the soil-rock coupling needs.
 
 A disc of diameter D = 0.2 m (a rough rigid body, its <motion> a constant 10 mm/s along +x)
 moves 40 mm (0.2 D; --travel sets it) through soil with c = 10 kPa, E = 10 MPa, the soil of
-xml_cases/footing_prandtl.xml (hourglass control on), in a no-slip box 8 D long and 5 D high.
+xml_cases/footing_prandtl.xml (hourglass control on), in a no-slip box 8 D long and 5 D high,
+or (--channel periodic) in a channel periodic along x with the same period, between a no-slip
+floor and roof 5 D apart, so that no wall stands ahead of the disc.
 The figure is the drag per unit length over c D, -fx / (c D) from bodies.csv, as the mean over
 each 5 mm of travel; the steady value is the mean over the last 10 mm. For each size n = D/dp
 (2, 3, 4, 6, 8 particles across by default) the table gives that value, its difference from the
@@ -14,6 +16,8 @@ for a smooth one): for reference, the check here is the convergence in n.
 
   bench/disc_drag.py                    (n = 2, 3, 4, 6, 8; about 5 min on 2 cores)
   bench/disc_drag.py --travel 0.12      (0.6 D of travel, about 15 min)
+  bench/disc_drag.py --channel periodic --travel 0.2 --bin 0.02 --steady 0.04
+                                        (a channel periodic along x, 1 D of travel; 25 min)
   bench/disc_drag.py --sizes 4,8 --set hourglass=0
 """
 import argparse
@@ -30,6 +34,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 D, C = 0.2, 1.0e4
 SPEED = 0.01  # m/s
 RANDOLPH_HOULSBY_ROUGH = 11.94
+CHECK_TOL = 0.05   # --check: the coupling resolves a rock when its drag is within this of the finest
 LENGTH, HEIGHT = 8 * D, 5 * D  # the box, or the channel's period and height (m)
 
 
@@ -93,6 +98,9 @@ def main():
     ap.add_argument("--channel", choices=("box", "periodic"), default="box",
                     help="box: a closed no-slip box; periodic: a channel periodic along x")
     ap.add_argument("--bin", type=float, default=0.005, help="the table's bins of travel (m)")
+    ap.add_argument("--check", type=int, metavar="N",
+                    help="exit 1 unless every size from N across is within 5 %% of the finest, by the "
+                         "steady value and by the mean over the travel")
     ap.add_argument("--steady", type=float, default=0.01,
                     help="the steady value is the mean over this last travel (m), whole bins")
     footing.add_run_args(ap)
@@ -117,15 +125,24 @@ def main():
         m = re.search(r"particle-steps/s = ([0-9.eE+]+)", log)
         rate = "%.2f M" % (float(m.group(1)) / 1e6) if m else "?"
         k = max(1, int(round(args.steady / args.bin)))
-        results.append((n, f, sum(f[-k:]) / k, wall, rate))
-    ref = results[-1][2]
+        results.append((n, f, sum(f[-k:]) / k, sum(f) / len(f), wall, rate))
+    ref, ref_mean = results[-1][2], results[-1][3]
     last = "%.0f-%.0f mm" % (1000 * (args.travel - args.steady), 1000 * args.travel)
-    print("| D/dp | -fx/(c D) per %g mm of travel | steady (%s) | against the finest | wall (s) | particle-steps/s |" % (1000 * args.bin, last))
-    print("|---|---|---|---|---|---|")
-    for n, f, steady, wall, rate in results:
-        print("| %d | %s | %.2f | %+.1f %% | %.0f | %s |" % (
-            n, " / ".join("%.2f" % v for v in f), steady, 100 * (steady / ref - 1), wall, rate))
+    print("| D/dp | -fx/(c D) per %g mm of travel | steady (%s) | against the finest | mean over the travel "
+          "| against the finest | wall (s) | particle-steps/s |" % (1000 * args.bin, last))
+    print("|---|---|---|---|---|---|---|---|")
+    for n, f, steady, mean, wall, rate in results:
+        print("| %d | %s | %.2f | %+.1f %% | %.2f | %+.1f %% | %.0f | %s |" % (
+            n, " / ".join("%.2f" % v for v in f), steady, 100 * (steady / ref - 1), mean,
+            100 * (mean / ref_mean - 1), wall, rate))
     print("(Randolph & Houlsby 1984, rough: %.2f)" % RANDOLPH_HOULSBY_ROUGH)
+    if args.check:
+        bad = [n for n, f, steady, mean, wall, rate in results if n >= args.check and
+               (abs(steady / ref - 1) > CHECK_TOL or abs(mean / ref_mean - 1) > CHECK_TOL)]
+        print("check: every size from %d across within %.0f %% of the finest: %s" % (
+            args.check, 100 * CHECK_TOL, "ok" if not bad else "FAIL (%s)" % ", ".join(map(str, bad))))
+        if bad:
+            raise SystemExit(1)
 
 
 if __name__ == "__main__":

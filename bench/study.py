@@ -29,10 +29,13 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--dp", type=float, default=0.05)
     ap.add_argument("--slurm", action="store_true")
+    ap.add_argument("--allow-small-rocks", action="store_true",
+                    help="passed to tools/study_cases.py (a dp above 0.05 m with the 0.2 m rocks)")
     args = ap.parse_args()
     talus = os.path.join(ROOT, "build", "release", "talus")
     cases = os.path.join(args.out, "cases")
-    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--dp", str(args.dp)],
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--dp", str(args.dp)]
+                   + (["--allow-small-rocks"] if args.allow_small_rocks else []),
                    check=True)
     cmd = [talus, "sweep", cases, "--out", os.path.join(args.out, "runs"), "--workers", str(args.workers),
            "--threads", str(args.threads)]

@@ -226,6 +226,12 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/footing_check.py
               $<TARGET_FILE:talus> --dp 0.01 --tol 0.10)
     set_tests_properties(footing_prandtl_bdp20 PROPERTIES LABELS long)
+    # How small a rock the coupling resolves: a disc dragged 1 D through soil in a periodic
+    # channel at 4 and 8 particles across; 4 must be within 5 % of 8 (about 17 min).
+    add_test(NAME disc_drag_channel
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/bench/disc_drag.py --talus $<TARGET_FILE:talus>
+              --channel periodic --sizes 4,8 --travel 0.2 --bin 0.02 --steady 0.04 --check 4)
+    set_tests_properties(disc_drag_channel PROPERTIES LABELS long)
     # phi = psi = 20 deg (associated flow) against Prandtl-Reissner's N_c = 14.83: the peak
     # load within 15 % at B/dp = 10 and 20 (about 2 and 12 min).
     foreach(case "10;0.02" "20;0.01")

@@ -22,6 +22,11 @@ The case (SI units, 2D plane strain, y up):
     deep (horizontal displacement); P2 at the toe, 1 m inside the slope, 0.25 m above the base
     (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil.
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
+Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
+across (docs/validation.md, "How small a rock the coupling resolves": a disc's drag is within
+5 % of the finest from 4 across, and 25-32 % low at 2 across). A dp that makes a scheme's rocks
+smaller is refused, so the 0.2 m rocks need dp <= 0.05 m; --quick (a check of the pipeline, not
+of the figures) and --allow-small-rocks lift the refusal.
 Writes OUTDIR/<scheme><angle>.xml (e.g. S45.xml, N27.5.xml) and OUTDIR/study_cases.csv (case,
 scheme, angle, rocks, blending ratio, pitch). Python standard library only.
 """
@@ -37,6 +42,7 @@ ROCK = '<rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" fricti
 SCHEMES = {"N": 0.0, "S": 0.2, "H": 0.4}
 ANGLES = [25 + 2.5 * k for k in range(9)]
 RATIO = 0.156
+MIN_ROCK_PARTICLES = 4   # particles across a rock that the coupling resolves (docstring)
 CREST, RUNOUT = 10.0, 25.0
 
 
@@ -144,6 +150,11 @@ def case_xml(scheme, theta, H, dp, tmax, tout, every):
     return name, "\n".join(lines), len(rocks), ratio, pitch
 
 
+def s_in(size, schemes):
+    """Whether one of the schemes has rocks of this size."""
+    return any(SCHEMES[s] == size for s in schemes)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("outdir")
@@ -155,6 +166,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="dp 0.1, tmax 0.1 s (CI)")
     ap.add_argument("--angles", default=",".join(fmt(a) for a in ANGLES))
     ap.add_argument("--schemes", default="N,S,H")
+    ap.add_argument("--allow-small-rocks", action="store_true",
+                    help="accept rocks fewer than %d particles across" % MIN_ROCK_PARTICLES)
     args = ap.parse_args()
     if args.quick:
         args.dp, args.tmax, args.tout = 0.1, 0.1, 0.05
@@ -169,6 +182,13 @@ def main():
     for a in SCHEMES.values():
         if a and abs(a / args.dp - round(a / args.dp)) > 1e-9:
             sys.exit("study_cases.py: error: dp %g does not divide the rock sizes 0.2 and 0.4 m" % args.dp)
+        if a and a / args.dp < MIN_ROCK_PARTICLES - 1e-9 and s_in(a, schemes):
+            if not (args.quick or args.allow_small_rocks):
+                sys.exit("study_cases.py: error: dp %g makes the %g m rocks %g particles across; the coupling "
+                         "needs at least %d (dp <= %g m; --allow-small-rocks to accept)"
+                         % (args.dp, a, round(a / args.dp), MIN_ROCK_PARTICLES, a / MIN_ROCK_PARTICLES))
+            print("study_cases.py: warning: the %g m rocks are %g particles across, fewer than the %d the "
+                  "coupling resolves" % (a, round(a / args.dp), MIN_ROCK_PARTICLES), file=sys.stderr)
     os.makedirs(args.outdir, exist_ok=True)
     rows = ["case,scheme,angle_deg,height_m,rocks,blending_ratio,pitch_m"]
     for s in schemes:
