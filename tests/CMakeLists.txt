@@ -28,7 +28,8 @@ talus_gtest(unit_tests unit
   unit/test_slope_stability.cpp
   unit/test_rigid_body.cpp
   unit/test_prescribed_motion.cpp
-  unit/test_dem_laws.cpp)
+  unit/test_dem_laws.cpp
+  unit/test_sph_terms.cpp)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
     unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp
@@ -209,6 +210,12 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase2_check.py
             $<TARGET_FILE:talus>)
   set_tests_properties(tcase2_cohesive_slope PROPERTIES LABELS validation)
+  # The stable slope with strain softening: its SPH FoS between Bishop's residual and peak
+  # (a bisection, about 7 min).
+  add_test(NAME tcase2_softening
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase2_softening_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(tcase2_softening PROPERTIES LABELS long)
   if("rigid" IN_LIST TALUS_MODULES)
     # A rigid strip footing pushed into weightless phi = 0 soil against Prandtl's 5.14 c: at
     # B/dp = 10 within 15 % in CI, at B/dp = 20 within 10 % as a long test (about 5 min).

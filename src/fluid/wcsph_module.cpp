@@ -12,6 +12,7 @@
 #include "core/pair_loop.hpp"
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
+#include "core/sph_terms.hpp"
 
 namespace talus {
 
@@ -197,6 +198,8 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
   const double c0 = eos_.c0;
   const double alpha = p_.visco, beta = p_.visco_beta;
   const double alpha_w = p_.visco * p_.visco_wall;
+  // -alpha c of Monaghan's viscosity (core/sph_terms.hpp), for fluid pairs and for walls.
+  const double minus_alpha_c = -alpha * c0, minus_alpha_w_c = -alpha_w * c0;
   const double vol_w = std::pow(sim.dp, D);
   const bool ddt = p_.ddt != DensityDiffusion::None && p_.delta > 0;
   const double ddt_coef = 2.0 * p_.delta * h * c0;
@@ -235,9 +238,8 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
         const double F = kernel.F(std::sqrt(r2));
         const double vdx = (vi - v[j]).dot(dx);
         const double rhoj = rho[j], mj = mass[j];
-        const double mu = h * vdx / (r2 + eta2);
-        const double pi_ij =
-            vdx < 0 ? (-alpha * c0 * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj) : 0.0;
+        const double mu = monaghan_mu(h, vdx, r2, eta2);
+        const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_c, beta, rhoi, rhoj);
         const double amu = std::abs(mu);
         visc_i = std::max(visc_i, amu);
         const double fac = (prs_i + prs[j] + pi_ij) * F;
@@ -270,8 +272,8 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
           double pi_ij = 0;
           if (noslip[mat_s[j]]) {
             const double vdx_ns = (vi - vext_s[j]).dot(dx);
-            const double mu = h * vdx_ns / (r2 + eta2);
-            if (vdx_ns < 0) pi_ij = (-alpha_w * c0 * mu + beta * mu * mu) * 2.0 / (rhoi + rhoj);
+            const double mu = monaghan_mu(h, vdx_ns, r2, eta2);
+            pi_ij = monaghan_pi(vdx_ns, mu, minus_alpha_w_c, beta, rhoi, rhoj);
             visc_i = std::max(visc_i, std::abs(mu));
           }
           const Vec<D> fw = (mj * (prs_i + pj / (rhoj * rhoj) + pi_ij) * F) * dx;
@@ -310,10 +312,7 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
     drho[i] = dri - (ddt ? ddt_coef * ddti : 0.0);
     // DualSPHysics' variable dt (Monaghan & Kos 1999): force and viscous/acoustic criteria.
     const double ci = eos_.sound_speed(rho[i]);
-    const double amag = ai.norm();
-    const double dt_f = amag > 0 ? std::sqrt(h / amag) : std::numeric_limits<double>::infinity();
-    const double dt_cv = h / (ci + h * visc_max);
-    dt_i[i] = std::min(dt_f, dt_cv);
+    dt_i[i] = particle_dt(h, ai.norm(), ci, visc_max);
     dt_min = std::min(dt_min, dt_i[i]);
   }
   dt_stable_ = dt_min;

@@ -15,6 +15,7 @@
 #include "core/kernel.hpp"
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
+#include "core/sph_terms.hpp"
 #include "soil/hourglass.hpp"
 #include "soil/rock_barrier.hpp"
 #include "soil/wall_shear.hpp"
@@ -529,6 +530,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   const double eta2 = 0.01 * h * h;
   const bool corr = p_.gradient_correction;
   const double alpha = p_.visco, beta = p_.visco_beta;
+  const double minus_alpha_cp = -alpha * cp_;  // -alpha c of Monaghan's viscosity, on c_p
   const double rho_w = p_.rho, m_w = p_.rho * std::pow(sim.dp, D), vol_w = std::pow(sim.dp, D);
   const bool art_on = p_.art_eps > 0;
   const bool diffuse = p_.stress_diffusion > 0;
@@ -630,9 +632,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             vdx += dv[a] * dxa;
           }
           const Real rhoj = rhor[j], mj = massr[j];
-          const Real mu = h_r * vdx / (r2 + eta2_r);
-          const Real pi_ij =
-              vdx < 0 ? (alpha_cp_r * mu + beta_r * mu * mu) * Real(2) / (rhori + rhoj) : Real(0);
+          const Real mu = monaghan_mu(h_r, vdx, r2, eta2_r);
+          const Real pi_ij = monaghan_pi(vdx, mu, alpha_cp_r, beta_r, rhori, rhoj);
           visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
           const Real inv_rr = Real(1) / (rhori * rhoj);
           const SymR& sj = sigr[j];
@@ -742,9 +743,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
             const Vec<D> dv = vi - vext_s[j];
             const double vdx = dv.dot(dx);
-            const double mu = h * vdx / (r2 + eta2);
-            const double pi_ij =
-                vdx < 0 ? (-alpha * cp_ * mu + beta * mu * mu) * 2.0 / (rhoi + rho_w) : 0.0;
+            const double mu = monaghan_mu(h, vdx, r2, eta2);
+            const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
             visc_i = std::max(visc_i, std::abs(mu));
             for (int a = 0; a < D; ++a)
               for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
@@ -829,10 +829,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
     if (diffuse) ds = add_scaled(ds, 1.0, Dfi);
     dstress_[i] = ds;
     // Monaghan & Kos 1999 criteria on the P-wave speed (docs/case-format.md).
-    const double amag = ai.norm();
-    const double dt_f = amag > 0 ? std::sqrt(h / amag) : std::numeric_limits<double>::infinity();
-    const double dt_cv = h / (cp_ + h * visc);
-    dt_i_[i] = std::min(dt_f, dt_cv);
+    dt_i_[i] = particle_dt(h, ai.norm(), cp_, visc);
     // The explicit viscous limit of the hourglass term, dt <= 0.125 h^2 / nu (Morris et al.
     // 1997), a bound that already holds its own safety margin: divided by the cfl that the
     // step multiplies every limit by, so that it binds only past that bound.

@@ -180,6 +180,10 @@ TEST(SoilModels, SofteningConeFollowsPlasticStrain) {
   EXPECT_THROW(parse("model=\"drucker-prager-softening\" c_res=\"9000\" phi_res=\"20\" eps_soft_end=\"0.1\""),
                talus::InputError);  // c_res above the peak c
   EXPECT_THROW(parse("model=\"drucker-prager-softening\" c_res=\"100\" phi_res=\"20\""), talus::InputError);
+  // No softening at all (residual = peak) is allowed, to the degree as written.
+  EXPECT_NO_THROW(parse("model=\"drucker-prager-softening\" c_res=\"5000\" phi_res=\"30\" eps_soft_end=\"0.1\""));
+  EXPECT_THROW(parse("model=\"drucker-prager-softening\" c_res=\"5000\" phi_res=\"30.5\" eps_soft_end=\"0.1\""),
+               talus::InputError);
 }
 
 // A material point sheared at a constant rate to large strain (simple shear at constant volume,

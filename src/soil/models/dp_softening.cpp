@@ -28,7 +28,8 @@ void register_dp_softening_model() {
          law.c_peak = p.c;
          law.phi_peak = p.phi;
          law.c_res = e.num_in("c_res", std::nullopt, 0, p.c);
-         const double phi_res_deg = e.num_in("phi_res", std::nullopt, 0, p.phi * 180 / 3.14159265358979323846);
+         // The bounds in degrees as written (phi in radians would round 15 deg to 14.99...).
+         const double phi_res_deg = e.num_in("phi_res", std::nullopt, 0, e.num("phi"));
          law.phi_res = deg_to_rad(phi_res_deg);
          if (p.psi > law.phi_res)
            e.fail("attribute 'phi_res': " + e.str("phi_res") + " deg is below psi = " + e.str("psi", "0") +
