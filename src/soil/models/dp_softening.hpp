@@ -35,24 +35,12 @@ class DruckerPragerSoftening : public SoilModel {
   }
   Sym3 stress_rate(std::size_t, const Sym3& sigma, double eps_p, const Sym3& eps_dot, const Spin3& omega,
                    double& lambda_dot) override {
-    if (plasticity_ == SoilPlasticity::BuiRate) {
-      const DpRate r = bui_plastic_rate(sigma, eps_dot, omega, cone_at(eps_p), el_.K, el_.G);
-      lambda_dot = r.lambda_dot;
-      return r.dsigma_dt;
-    }
-    lambda_dot = 0;
-    return jaumann_elastic_rate(sigma, eps_dot, omega, el_.K, el_.G);
+    return cone_stress_rate(plasticity_, sigma, eps_dot, omega, cone_at(eps_p), el_, lambda_dot);
   }
   double admissible(std::size_t, Sym3& sigma, double eps_p) const override {
-    const DpReturnMode mode = plasticity_ == SoilPlasticity::ReturnConsistent ? DpReturnMode::Consistent
-                                                                              : DpReturnMode::BuiScaling;
-    const DpReturn r = return_map(sigma, cone_at(eps_p), el_.K, el_.G, mode);
-    sigma = r.sigma;
-    return r.deps_eq;
+    return return_to_cone(sigma, cone_at(eps_p), el_, return_mode(plasticity_));
   }
-  double flow_norm() const override {
-    return std::sqrt(2.0 / 3.0 * (3 * peak_.alpha_psi * peak_.alpha_psi + 0.5));
-  }
+  double flow_norm() const override { return cone_flow_norm(peak_); }
 
  private:
   SoilParams p_;

@@ -3,6 +3,7 @@
 // drift off it is removed by Bui's tension cracking and deviator scaling. <soil model=
 // "drucker-prager" plasticity="bui-rate">, the default.
 #pragma once
+#include "soil/models/stress_update.hpp"
 #include "soil/soil_model.hpp"
 #include "soil/soil_params.hpp"
 
@@ -17,19 +18,12 @@ class DruckerPragerRate : public SoilModel {
   const DpConstants& cone() const override { return cone_; }
   Sym3 stress_rate(std::size_t, const Sym3& sigma, double, const Sym3& eps_dot, const Spin3& omega,
                    double& lambda_dot) override {
-    const DpRate r = bui_plastic_rate(sigma, eps_dot, omega, cone_, el_.K, el_.G);
-    lambda_dot = r.lambda_dot;
-    return r.dsigma_dt;
+    return cone_stress_rate(SoilPlasticity::BuiRate, sigma, eps_dot, omega, cone_, el_, lambda_dot);
   }
   double admissible(std::size_t, Sym3& sigma, double) const override {
-    const DpReturn r = return_map(sigma, cone_, el_.K, el_.G, DpReturnMode::BuiScaling);
-    sigma = r.sigma;
-    return r.deps_eq;
+    return return_to_cone(sigma, cone_, el_, DpReturnMode::BuiScaling);
   }
-  // g = alpha_psi I1 + sqrt(J2): |dg/dsigma|^2 = 3 alpha_psi^2 + 1/2.
-  double flow_norm() const override {
-    return std::sqrt(2.0 / 3.0 * (3 * cone_.alpha_psi * cone_.alpha_psi + 0.5));
-  }
+  double flow_norm() const override { return cone_flow_norm(cone_); }
 
  private:
   SoilParams p_;

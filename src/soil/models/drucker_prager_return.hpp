@@ -3,6 +3,7 @@
 // (plasticity="return-bui") or by the closest point in the energy norm (plasticity=
 // "return-consistent"), soil/drucker_prager.hpp's return_map. <soil model="drucker-prager">.
 #pragma once
+#include "soil/models/stress_update.hpp"
 #include "soil/soil_model.hpp"
 #include "soil/soil_params.hpp"
 
@@ -19,13 +20,10 @@ class DruckerPragerReturn : public SoilModel {
   const DpConstants& cone() const override { return cone_; }
   Sym3 stress_rate(std::size_t, const Sym3& sigma, double, const Sym3& eps_dot, const Spin3& omega,
                    double& lambda_dot) override {
-    lambda_dot = 0;
-    return jaumann_elastic_rate(sigma, eps_dot, omega, el_.K, el_.G);
+    return cone_stress_rate(SoilPlasticity::ReturnBui, sigma, eps_dot, omega, cone_, el_, lambda_dot);
   }
   double admissible(std::size_t, Sym3& sigma, double) const override {
-    const DpReturn r = return_map(sigma, cone_, el_.K, el_.G, mode_);
-    sigma = r.sigma;
-    return r.deps_eq;
+    return return_to_cone(sigma, cone_, el_, mode_);
   }
   // The return gives the whole plastic strain; no rate part (lambda_dot = 0).
   double flow_norm() const override { return 0.0; }

@@ -30,27 +30,15 @@ class MuIFriction : public SoilModel {
                    double& lambda_dot) override {
     const double I = inertial_number(shear_rate(eps_dot), -sigma.trace() / 3.0, m_.d, p_.rho);
     cone_i_[i] = dp_constants_at_friction(p_.c, mu_of_I(mu_s_, m_, I), cone_.alpha_psi, p_.fit);
-    if (plasticity_ == SoilPlasticity::BuiRate) {
-      const DpRate r = bui_plastic_rate(sigma, eps_dot, omega, cone_i_[i], el_.K, el_.G);
-      lambda_dot = r.lambda_dot;
-      return r.dsigma_dt;
-    }
-    lambda_dot = 0;
-    return jaumann_elastic_rate(sigma, eps_dot, omega, el_.K, el_.G);
+    return cone_stress_rate(plasticity_, sigma, eps_dot, omega, cone_i_[i], el_, lambda_dot);
   }
   // The cones of the last rate pass, where it covered the same particles; the static cone
   // before the first.
   void begin_update(std::size_t n) override { per_particle_ = cone_i_.size() == n; }
   double admissible(std::size_t i, Sym3& sigma, double) const override {
-    const DpReturnMode mode = plasticity_ == SoilPlasticity::ReturnConsistent ? DpReturnMode::Consistent
-                                                                              : DpReturnMode::BuiScaling;
-    const DpReturn r = return_map(sigma, per_particle_ ? cone_i_[i] : cone_, el_.K, el_.G, mode);
-    sigma = r.sigma;
-    return r.deps_eq;
+    return return_to_cone(sigma, per_particle_ ? cone_i_[i] : cone_, el_, return_mode(plasticity_));
   }
-  double flow_norm() const override {
-    return std::sqrt(2.0 / 3.0 * (3 * cone_.alpha_psi * cone_.alpha_psi + 0.5));
-  }
+  double flow_norm() const override { return cone_flow_norm(cone_); }
 
  private:
   SoilParams p_;
