@@ -3,19 +3,15 @@
 // drift off it is removed by Bui's tension cracking and deviator scaling. <soil model=
 // "drucker-prager" plasticity="bui-rate">, the default.
 #pragma once
+#include "soil/models/drucker_prager_cone.hpp"
 #include "soil/models/stress_update.hpp"
-#include "soil/soil_model.hpp"
-#include "soil/soil_params.hpp"
 
 namespace talus::soil {
 
-class DruckerPragerRate : public SoilModel {
+class DruckerPragerRate : public DruckerPragerCone {
  public:
-  explicit DruckerPragerRate(const SoilParams& p) : p_(p), el_(p.moduli()) { set_strength_factor(1.0); }
-  std::string name() const override { return "drucker-prager"; }
+  explicit DruckerPragerRate(const SoilParams& p) : DruckerPragerCone(p) {}
   void log_config(std::ostream& os) const override;
-  void set_strength_factor(double F) override { cone_ = p_.dp_reduced(F); }
-  const DpConstants& cone() const override { return cone_; }
   Sym3 stress_rate(std::size_t, const Sym3& sigma, double, const Sym3& eps_dot, const Spin3& omega,
                    double& lambda_dot) override {
     return cone_stress_rate(SoilPlasticity::BuiRate, sigma, eps_dot, omega, cone_, el_, lambda_dot);
@@ -24,11 +20,6 @@ class DruckerPragerRate : public SoilModel {
     return return_to_cone(sigma, cone_, el_, DpReturnMode::BuiScaling);
   }
   double flow_norm() const override { return cone_flow_norm(cone_); }
-
- private:
-  SoilParams p_;
-  ElasticModuli el_;
-  DpConstants cone_;
 };
 
 }  // namespace talus::soil

@@ -3,21 +3,15 @@
 // (plasticity="return-bui") or by the closest point in the energy norm (plasticity=
 // "return-consistent"), soil/drucker_prager.hpp's return_map. <soil model="drucker-prager">.
 #pragma once
+#include "soil/models/drucker_prager_cone.hpp"
 #include "soil/models/stress_update.hpp"
-#include "soil/soil_model.hpp"
-#include "soil/soil_params.hpp"
 
 namespace talus::soil {
 
-class DruckerPragerReturn : public SoilModel {
+class DruckerPragerReturn : public DruckerPragerCone {
  public:
-  DruckerPragerReturn(const SoilParams& p, DpReturnMode mode) : p_(p), el_(p.moduli()), mode_(mode) {
-    set_strength_factor(1.0);
-  }
-  std::string name() const override { return "drucker-prager"; }
+  DruckerPragerReturn(const SoilParams& p, DpReturnMode mode) : DruckerPragerCone(p), mode_(mode) {}
   void log_config(std::ostream& os) const override;
-  void set_strength_factor(double F) override { cone_ = p_.dp_reduced(F); }
-  const DpConstants& cone() const override { return cone_; }
   Sym3 stress_rate(std::size_t, const Sym3& sigma, double, const Sym3& eps_dot, const Spin3& omega,
                    double& lambda_dot) override {
     return cone_stress_rate(SoilPlasticity::ReturnBui, sigma, eps_dot, omega, cone_, el_, lambda_dot);
@@ -29,10 +23,7 @@ class DruckerPragerReturn : public SoilModel {
   double flow_norm() const override { return 0.0; }
 
  private:
-  SoilParams p_;
-  ElasticModuli el_;
   DpReturnMode mode_;
-  DpConstants cone_;
 };
 
 }  // namespace talus::soil
