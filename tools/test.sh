@@ -9,7 +9,7 @@
 #     drawing the default case, README's commands, well-formed XML, resume after SIGKILL.
 #     The reference data the validations read must come from the clone itself.
 #  2. The unit and verification tests again under AddressSanitizer and UndefinedBehavior-
-#     Sanitizer (debug preset, in place), less the eleven long runs its filter names.
+#     Sanitizer (debug preset, in place), less the twelve long runs its filter names.
 #  3. The case-loader fuzz target for FUZZ_SECONDS (default 60; fuzz preset: clang 14 with
 #     libFuzzer, ASan and UBSan, in place).
 set -euo pipefail
