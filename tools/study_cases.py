@@ -150,11 +150,6 @@ def case_xml(scheme, theta, H, dp, tmax, tout, every):
     return name, "\n".join(lines), len(rocks), ratio, pitch
 
 
-def s_in(size, schemes):
-    """Whether one of the schemes has rocks of this size."""
-    return any(SCHEMES[s] == size for s in schemes)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("outdir")
@@ -179,10 +174,11 @@ def main():
     for s in schemes:
         if s not in SCHEMES:
             sys.exit("study_cases.py: error: unknown scheme %r (N, S, H)" % s)
+    sizes_used = {SCHEMES[s] for s in schemes}
     for a in SCHEMES.values():
         if a and abs(a / args.dp - round(a / args.dp)) > 1e-9:
             sys.exit("study_cases.py: error: dp %g does not divide the rock sizes 0.2 and 0.4 m" % args.dp)
-        if a and a / args.dp < MIN_ROCK_PARTICLES - 1e-9 and s_in(a, schemes):
+        if a and a in sizes_used and a / args.dp < MIN_ROCK_PARTICLES - 1e-9:
             if not (args.quick or args.allow_small_rocks):
                 sys.exit("study_cases.py: error: dp %g makes the %g m rocks %g particles across; the coupling "
                          "needs at least %d (dp <= %g m; --allow-small-rocks to accept)"
