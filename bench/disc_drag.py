@@ -41,7 +41,7 @@ LENGTH, HEIGHT = 8 * D, 5 * D  # the box, or the channel's period and height (m)
 def make_case(n, soil_set, travel, channel="box"):
     dp = D / n
     attrs = {"name": "clay", "rho": "2000", "E": "1e7", "nu": "0.3", "c": "10000", "phi": "0",
-             "psi": "0", "plasticity": "bui-rate", "visco": "0.1", "hourglass": "0.2", "k0": "none"}
+             "psi": "0", "plasticity": "bui-rate", "visco": "0.1", "hourglass": "0.05", "k0": "none"}
     attrs.update(dict(soil_set))
     soil = " ".join('%s="%s"' % kv for kv in attrs.items())
     t = travel / SPEED

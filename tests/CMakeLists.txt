@@ -140,7 +140,7 @@ if("soil" IN_LIST TALUS_MODULES)
     set_tests_properties(periodic_strip PROPERTIES LABELS verification)
   endif()
   # The infinite slope (tests/verification/infinite_slope_check.py, docs/validation.md): in CI
-  # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.2, to 0.5 s; 14 s alone on 2 cores,
+  # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.05, to 0.5 s; 14 s alone on 2 cores,
   # 60-160 s beside other runs). The long
   # tests run both sides of beta_c to 1 s: with hourglass 0 every check holds; with hourglass
   # 0.2 (the setting used for flowing soil) the check that the shear sits at the floor fails,

@@ -8,7 +8,7 @@ files that `talus sweep` runs. docs/study.md draws the geometry and gives the re
 
 The case (SI units, 2D plane strain, y up):
   - soil (Table 7 of the seed): rho 1800, E 15 MPa, nu 0.25, c 11 kPa, phi 19.8 deg, psi 0, in
-    the validated configuration (the plane-strain-flow cone, hourglass control 0.2);
+    the validated configuration (the plane-strain-flow cone, hourglass control 0.05);
     K0 = 1 - sin phi initial stress, then gravity alone to tmax (no damping);
   - a slope of height H and angle theta: the crest runs CREST m back from its edge to a roller
     (free-slip) wall at x = 0, the toe is at x = CREST + H / tan(theta), and a rigid no-slip base
@@ -37,7 +37,7 @@ import sys
 
 # The validated soil configuration (docs/validation.md, "The soil configuration").
 SOIL = ('<soil name="soil" rho="1800" E="15e6" nu="0.25" c="11e3" phi="19.8" psi="0" '
-        'cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky"/>')
+        'cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>')
 ROCK = '<rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" friction="0.65"/>'
 SCHEMES = {"N": 0.0, "S": 0.2, "H": 0.4}
 ANGLES = [25 + 2.5 * k for k in range(9)]

@@ -14,7 +14,7 @@
   <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 -9.81"/>
   <materials>
     <soil name="sand" rho="2650" E="0.84e6" nu="0.3" c="0" phi="30" psi="0"
-          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky"/>
+          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>
     <wall name="floor" slip="noslip"/>
     <wall name="backwall" slip="noslip"/>
   </materials>

@@ -7,7 +7,7 @@
      walls no-slip. The soil runs Talus' validated configuration (docs/validation.md, "The soil
      configuration"), the same as T-Case 2 and the slope study: a constant friction angle, the
      cone that is Mohr-Coulomb in plane strain under psi = 0 (plane-strain-flow), Bui's rate
-     form, artificial viscosity 0.1, hourglass control 0.2, a Jaky K0 start.
+     form, artificial viscosity 0.1, hourglass control 0.05, a Jaky K0 start.
      The mu(I) friction on the same case: tcase1_granular_collapse_E084_mu_i.xml.
      talus gencase xml_cases/tcase1_granular_collapse.xml out/tcase1_granular_collapse
      talus run out/tcase1_granular_collapse -->
@@ -15,7 +15,7 @@
   <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
     <soil name="rods" rho="2650" E="8.4e6" nu="0.3" c="0" phi="19.8" psi="0"
-          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky"/>
+          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>
     <wall name="floor" slip="noslip"/>
     <wall name="backwall" slip="noslip"/>
   </materials>

@@ -7,7 +7,7 @@
      walls no-slip. The soil runs Talus' validated configuration (docs/validation.md, "The soil
      configuration"), the same as T-Case 2 and the slope study: a constant friction angle, the
      cone that is Mohr-Coulomb in plane strain under psi = 0 (plane-strain-flow), Bui's rate
-     form, artificial viscosity 0.1, hourglass control 0.2, a Jaky K0 start.
+     form, artificial viscosity 0.1, hourglass control 0.05, a Jaky K0 start.
      The P-wave speed is sqrt(10) times lower than with 8.4 MPa, so the time step is about 3x
      larger; this case also runs at CFL 0.4 instead of 0.2: from 0.1 to 0.4 its figures move no
      more than from dp 2 to 1 mm (docs/validation.md, "Time step").
@@ -18,7 +18,7 @@
   <constants dp="0.002" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 -9.81"/>
   <materials>
     <soil name="rods" rho="2650" E="0.84e6" nu="0.3" c="0" phi="19.8" psi="0"
-          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky"/>
+          cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>
     <wall name="floor" slip="noslip"/>
     <wall name="backwall" slip="noslip"/>
   </materials>

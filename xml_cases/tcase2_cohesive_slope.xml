@@ -9,7 +9,7 @@
      k = c cos(phi)), the cone that has Bishop's Mohr-Coulomb strength in this flow; the seed
      paper's Eq. 8 cone (cone="plane-strain") is about 2 % weaker for psi = 0.
      The soil runs Talus' validated configuration (docs/validation.md, "The soil configuration"),
-     with hourglass control 0.2. Stages: K0 = 1 - sin phi initial stress, damped settling to t = 1 s (Bui & Fukagawa,
+     with hourglass control 0.05. Stages: K0 = 1 - sin phi initial stress, damped settling to t = 1 s (Bui & Fukagawa,
      xi = 0.02), then free motion. Strength reduction: srf="F" srf_from="1" srf_ramp="1" on
      <soil>, or tools/srf_sweep.py for a series and the factor of safety.
      The stable twin (H = 5 m, FoS 1.31) is tcase2_cohesive_slope_H5.xml.
@@ -18,7 +18,7 @@
   <constants dp="0.25" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
     <soil name="clay" rho="2100" E="15e6" nu="0.25" c="11e3" phi="20" psi="0" cone="plane-strain-flow"
-          plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky" damping="0.02" damping_until="1"/>
+          plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky" damping="0.02" damping_until="1"/>
     <wall name="base" slip="noslip"/>
     <wall name="roller" slip="freeslip"/>
   </materials>

@@ -9,7 +9,7 @@
   <constants dp="0.25" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>
     <soil name="clay" rho="2100" E="15e6" nu="0.25" c="11e3" phi="20" psi="0" cone="plane-strain-flow"
-          plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky" damping="0.02" damping_until="1"/>
+          plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky" damping="0.02" damping_until="1"/>
     <wall name="base" slip="noslip"/>
     <wall name="roller" slip="freeslip"/>
   </materials>

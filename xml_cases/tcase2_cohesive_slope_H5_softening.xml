@@ -12,7 +12,7 @@
   <materials>
     <soil name="clay" rho="2100" E="15e6" nu="0.25" c="11e3" phi="20" psi="0" cone="plane-strain-flow"
           model="drucker-prager-softening" c_res="5.5e3" phi_res="15" eps_soft_start="0" eps_soft_end="0.1"
-          plasticity="bui-rate" visco="0.1" hourglass="0.2" k0="jaky" damping="0.02" damping_until="1"/>
+          plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky" damping="0.02" damping_until="1"/>
     <wall name="base" slip="noslip"/>
     <wall name="roller" slip="freeslip"/>
   </materials>

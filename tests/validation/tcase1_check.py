@@ -12,14 +12,14 @@ the validated configuration; ..._E084_mu_i (the mu(I) friction) and ..._constphi
 against the same tolerances.
 
 Tolerances, for the validated configuration (docs/validation.md, "The soil configuration").
-At dp = 2 mm: run-out within 15 % of 0.43 m, height at the wall 0.099 +/- 0.004 m, surface RMS
-<= 4 mm, failure line at 33 +/- 5 deg (the line fitted to the experiment's own points by the
-same least squares gives 34.8 deg). At dp = 4 mm: run-out within 20 %, +/- 0.008 m, 8 mm, the
-same +/- 5 deg. The run-out tolerances are not the experiment's 5 % and 10 %: with the
-hourglass control that gives the footing its strength, the run-out converges to 9-12 % short
-of the experiment (dp 4 / 2 / 1 mm: -15.8 / -10.9 / -10.1 % with the Eq. 8 cone; -15.8 / -11.9 %
-with the plane-strain-flow cone), a remaining error of the model that the docs state. The
-5 % was met only without the control, by soil that the footing shows 24 % too weak.
+At dp = 2 mm: run-out within 12 % of 0.43 m, height at the wall 0.099 +/- 0.004 m, surface RMS
+<= 3 mm, failure line at 33 +/- 5 deg (the line fitted to the experiment's own points by the
+same least squares gives 34.8 deg). At dp = 4 mm: run-out within 15 %, +/- 0.008 m, 4 mm, the
+same +/- 5 deg. Measured (hourglass control 0.05): run-out -13.0 / -9.1 %, RMS 2.73 / 2.53 mm,
+failure line 29.0 / 28.3 deg at dp 4 / 2 mm. The run-out tolerances are not the experiment's
+10 % and 5 %: the run-out is 9 % short at dp 2 mm, a remaining error of the model that the docs
+state; with the control at 0.2 it was -15.8 / -11.9 %, and without the control, whose soil the
+footing shows 24 % too weak, +9.3 / +6.3 %.
 Also, at every dp: no particle lost and the kinetic energy below 1e-3 of its peak by 1 s (the
 deposit has come to rest).
 
@@ -41,8 +41,8 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import tcase1_analysis  # noqa: E402
 
 TOL = {  # dp -> (run-out rel, wall height abs m, RMS m, angle deg, deposit area rel. to the initial)
-    0.002: (0.15, 0.004, 0.004, 5.0, 0.03),
-    0.004: (0.20, 0.008, 0.008, 5.0, 0.06),
+    0.002: (0.12, 0.004, 0.003, 5.0, 0.03),
+    0.004: (0.15, 0.008, 0.004, 5.0, 0.06),
 }
 
 

@@ -9,16 +9,17 @@ Checks at every dp: the deposit has come to rest (kinetic energy below 1e-3 of i
 and the height at the wall is the column's 0.1 m within 2 mm (the back of the column does not
 move).
 
-At one dp (CI, 4 mm; 29 s alone on 2 cores), against the dp 1 mm run (docs/validation.md, "A
-phi = 30 deg column", the figures in FINE below): the surface angle within 1.5 deg of it (dp 4
-mm gave 20.9 against 19.8 deg), and the run-out within 6 % of it (dp 4 mm gave 0.314 against
-0.328 m, -4.3 %). These bands are what the coarse run supports, not a convergence proof.
+At one dp (CI, 4 mm; 17-29 s alone on 2 cores), against the dp 1 mm run (docs/validation.md, "A
+phi = 30 deg column", the figures in FINE below): the surface angle within 1 deg of it (dp 4 mm
+gave 19.83 against 19.70 deg), and the run-out within 3 % of it (dp 4 mm gave 0.326 against
+0.3325 m, -2.0 %). These bands are what the coarse run supports, not a convergence proof.
 
 At three dps, coarse to fine (long, about 30 min on 2 cores): each figure converges, the change
 from the middle to the finest dp smaller than the change from the coarsest to the middle, for
-the surface angle and for the run-out. Measured: the angle 20.9 / 19.8 / 19.8 deg converges; the
-run-out 0.314 / 0.319 / 0.328 m does not (its change grows from 5 to 9 mm), so this test fails
-on the run-out, which docs/validation.md reports as an open finding.
+the surface angle and for the run-out. Measured: the angle 19.83 / 19.74 / 19.70 deg converges
+(observed order 1.1); the run-out 0.326 / 0.327 / 0.3325 m stays within 2 % but its change grows
+from 1 to 5.5 mm, so this test fails on the run-out, which docs/validation.md reports as an
+open finding.
 """
 import argparse
 import os
@@ -30,9 +31,9 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 import column_phi30  # noqa: E402
 
-FINE = {"runout_m": 0.3275, "surface_angle_deg": 19.80}   # dp 1 mm, bench/column_phi30.py
-TOL_ANGLE_DEG = 1.5
-TOL_RUNOUT_REL = 0.06
+FINE = {"runout_m": 0.3325, "surface_angle_deg": 19.70}   # dp 1 mm, bench/column_phi30.py
+TOL_ANGLE_DEG = 1.0
+TOL_RUNOUT_REL = 0.03
 KE_REST = 1e-3
 WALL_HEIGHT, TOL_WALL = 0.1, 0.002
 

@@ -2,7 +2,7 @@
 """The infinite slope: a layer of cohesionless soil, H = 80 mm thick, periodic along x (period
 0.2 m), on a no-slip floor of wall particles, under gravity tilted by beta.
 
-  infinite_slope_check.py TALUS_EXE [--dp 0.005] [--delta 2] [--hourglass 0.2]
+  infinite_slope_check.py TALUS_EXE [--dp 0.005] [--delta 2] [--hourglass 0.05]
                           [--damping 0.02] [--settle 0.1] [--tmax 1.0] [--only below|above]
                           [--height 0.08] [--floor wall|rock] [--keep DIR]
 
@@ -149,7 +149,7 @@ def main():
     ap.add_argument("talus")
     ap.add_argument("--dp", type=float, default=0.005)
     ap.add_argument("--delta", type=float, default=2.0, help="degrees either side of beta_c")
-    ap.add_argument("--hourglass", type=float, default=0.2)
+    ap.add_argument("--hourglass", type=float, default=0.05)
     ap.add_argument("--wall-shear", choices=["adami", "equilibrium"], default="adami",
                     help="the soil's wall_shear: the stress it sees in the floor")
     ap.add_argument("--damping", type=float, default=0.02)

@@ -3,7 +3,7 @@
 slide past each other, periodic along x, at constant volume after a one-dimensional compression.
 
   simple_shear_check.py TALUS_EXE [--dp 0.005] [--plates wall|rock] [--rate 0.5]
-                        [--hourglass 0.2] [--threads 2] [--keep DIR]
+                        [--hourglass 0.05] [--threads 2] [--keep DIR]
 
 Set-up. Period L = 0.1 m, layer H = 0.1 m. Soil rho 2650, E 1 MPa, nu 0.3, c = 0, phi = 30 deg,
 psi = 0, cone plane-strain-flow, bui-rate, visco 0.1, the configuration's hourglass control, no
@@ -158,7 +158,7 @@ def main():
     ap.add_argument("--plates", choices=["wall", "rock"], default="wall",
                     help="the bottom plate: wall particles or a fixed rock body (the top is a rock)")
     ap.add_argument("--rate", type=float, default=0.5, help="shear rate V/H (1/s)")
-    ap.add_argument("--hourglass", type=float, default=0.2)
+    ap.add_argument("--hourglass", type=float, default=0.05)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--keep", default=None, help="keep the run in this directory")
     a = ap.parse_args()
