@@ -27,6 +27,8 @@ find_package(tinyxml2 REQUIRED)
 # expat checks that a case is well-formed XML, which TinyXML2 does not (src/case/xml_well_formed.hpp).
 find_package(EXPAT REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# run.json, the machine-readable run summary (src/io/run_summary.cpp).
+find_package(nlohmann_json 3.9 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TALUS_NATIVE)
@@ -83,7 +85,7 @@ if(TALUS_FUZZ)
     set_source_files_properties(src/${f} DIRECTORY ${d} PROPERTIES COMPILE_OPTIONS -O0)
   endforeach()
   set_source_files_properties(src/rigid/dem_contacts.cpp src/rigid/rigid_motion.cpp
-    src/core/simulation.cpp src/io/snapshot.cpp src/run/run_driver.cpp src/run/probes.cpp
+    src/core/simulation.cpp src/io/snapshot.cpp src/io/run_summary.cpp src/run/run_driver.cpp src/run/probes.cpp
     src/run/sweep.cpp src/post/measure.cpp src/post/vtk_export.cpp
     DIRECTORY src PROPERTIES COMPILE_OPTIONS -O0)
   add_executable(fuzz_case_reader tests/fuzz/fuzz_case_reader.cpp)

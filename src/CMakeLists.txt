@@ -33,6 +33,7 @@ add_library(talus_lib STATIC
   io/h5.cpp
   io/case_file.cpp
   io/snapshot.cpp
+  io/run_summary.cpp
   run/probes.cpp
   run/run_driver.cpp
   run/sweep.cpp
@@ -40,7 +41,14 @@ add_library(talus_lib STATIC
   post/vtk_export.cpp
   post/slope_stability.cpp)
 target_include_directories(talus_lib PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES} EXPAT::EXPAT)
+target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES} EXPAT::EXPAT
+                      PRIVATE nlohmann_json::nlohmann_json)
+# The build that run.json names: the commit when CMake configured the build (none outside git),
+# the build type and the compiler. Only run_summary.cpp sees them, so a new commit rebuilds one file.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE TALUS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_source_files_properties(io/run_summary.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TALUS_GIT_DESCRIBE=\"${TALUS_GIT_DESCRIBE}\";TALUS_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";TALUS_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 foreach(mod IN LISTS TALUS_MODULES)
   target_link_libraries(talus_lib PUBLIC talus_module_${mod})
 endforeach()

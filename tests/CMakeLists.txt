@@ -24,12 +24,14 @@ talus_gtest(unit_tests unit
   unit/test_xml_well_formed.cpp
   unit/test_geometry.cpp
   unit/test_io.cpp
+  unit/test_run_summary.cpp
   unit/test_simulation_guard.cpp
   unit/test_slope_stability.cpp
   unit/test_rigid_body.cpp
   unit/test_prescribed_motion.cpp
   unit/test_dem_laws.cpp
   unit/test_sph_terms.cpp)
+target_link_libraries(unit_tests PRIVATE nlohmann_json::nlohmann_json)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
     unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp

@@ -19,7 +19,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
 PKGS=(cmake ninja-build g++ git libeigen3-dev libhdf5-dev libtinyxml2-dev libexpat1-dev libgtest-dev
-      python3 python3-pip)
+      nlohmann-json3-dev python3 python3-pip)
 if [ $tests = 1 ]; then
   PKGS+=(paraview xvfb clang-14 libclang-rt-14-dev libomp-14-dev)
 fi

@@ -31,6 +31,9 @@ class Module {
   virtual void setup(Simulation<D>& sim, bool fresh) = 0;
   // Every knob with its value, one per line, for run.log.
   virtual void log_config(std::ostream& os) const = 0;
+  // Named numbers of those settings for run.json (the ones the tools read), unit in the name.
+  using Figures = std::map<std::string, double>;
+  virtual Figures config_figures() const { return {}; }
 
   // One force evaluation: rebuild neighbour data, fill solid-particle values, compute rates.
   virtual void neighbours(Simulation<D>& sim) = 0;
@@ -68,8 +71,9 @@ class Module {
   virtual std::vector<std::string> series_names() const { return {}; }
   virtual std::string series_header(std::size_t) const { return ""; }
   virtual std::string series_rows(std::size_t, const Simulation<D>&) const { return ""; }
-  // Figures for the end of run.log (after the run's own).
+  // Figures for the end of run.log (after the run's own), and as named numbers for run.json.
   virtual void log_summary(std::ostream&) const {}
+  virtual Figures summary_figures() const { return {}; }
   // The core moved particle i of group() by `shift` along x across a periodic seam (after the
   // step's correct): a module that keeps positions of its own (a reference position for the
   // displacement) shifts them too.

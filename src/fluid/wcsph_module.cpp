@@ -90,6 +90,12 @@ void WcsphModule<D>::log_config(std::ostream& os) const {
 }
 
 template <int D>
+typename Module<D>::Figures WcsphModule<D>::config_figures() const {
+  return {{"rho0_kg_m3", p_.rho0}, {"gamma", p_.gamma}, {"c0_m_s", p_.c0}, {"B_Pa", eos_.B()},
+          {"visco_alpha", p_.visco}, {"delta", p_.delta}};
+}
+
+template <int D>
 void WcsphModule<D>::neighbours(Simulation<D>&) {
   grid_.update(g_);
   const auto& rho = g_.rho();

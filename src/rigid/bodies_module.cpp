@@ -566,6 +566,21 @@ void BodiesModule<D>::log_summary(std::ostream& os) const {
      << "DEM contacts: deepest mean overlap " << max_depth_ << " m\n";
 }
 
+template <int D>
+typename Module<D>::Figures BodiesModule<D>::config_figures() const {
+  return {{"bodies", static_cast<double>(body_.size())}, {"dem_contacts", dem_on_ ? 1.0 : 0.0}};
+}
+
+template <int D>
+typename Module<D>::Figures BodiesModule<D>::summary_figures() const {
+  if (!dem_on_) return {};
+  return {{"dem_steps_with_contacts", static_cast<double>(steps_with_contacts_)},
+          {"dem_substeps", static_cast<double>(substeps_)},
+          {"dem_max_substeps", static_cast<double>(max_substeps_)},
+          {"dem_sub_dt_min_s", sub_dt_min_},
+          {"dem_deepest_mean_overlap_m", max_depth_}};
+}
+
 template class BodiesModule<2>;
 template class BodiesModule<3>;
 

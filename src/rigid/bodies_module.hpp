@@ -37,6 +37,7 @@ class BodiesModule final : public Module<D> {
   std::string name() const override { return "rigid/bodies"; }
   void setup(Simulation<D>& sim, bool fresh) override;
   void log_config(std::ostream& os) const override;
+  typename Module<D>::Figures config_figures() const override;
   void neighbours(Simulation<D>&) override {}
   void rates(Simulation<D>& sim) override;
   void predict(Simulation<D>& sim, double dt) override;
@@ -49,6 +50,7 @@ class BodiesModule final : public Module<D> {
   std::string series_header(std::size_t k) const override;
   std::string series_rows(std::size_t k, const Simulation<D>& sim) const override;
   void log_summary(std::ostream& os) const override;
+  typename Module<D>::Figures summary_figures() const override;
 
   // For the tests: the bodies now, and the continuum's load on each from the last evaluation.
   const std::vector<rigid::RigidBody<D>>& bodies() const { return body_; }

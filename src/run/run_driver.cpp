@@ -20,6 +20,7 @@
 #include "core/solid.hpp"
 #include "io/case_file.hpp"
 #include "io/h5.hpp"
+#include "io/run_summary.hpp"
 #include "io/snapshot.hpp"
 #include "post/vtk_export.hpp"
 #include "run/probes.hpp"
@@ -116,6 +117,15 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
   }
 }
 
+// Bytes held by the particle columns of the solids and of every module's group.
+template <int D>
+std::size_t storage_bytes(const Simulation<D>& sim) {
+  std::size_t bytes = sim.solids.bytes_per_particle() * sim.solids.size();
+  for (const auto& m : sim.modules)
+    if (const auto* g = m->group()) bytes += g->bytes_per_particle() * g->size();
+  return bytes;
+}
+
 template <int D>
 void log_config(std::ostream& log, const Simulation<D>& sim, const LoadedCase& lc, int threads) {
   const CaseDef& cd = lc.def;
@@ -144,9 +154,7 @@ void log_config(std::ostream& log, const Simulation<D>& sim, const LoadedCase& l
       log << "wall material '" << sim.materials[m].name << "': "
           << (sim.noslip_of_mat[m] ? "no-slip" : "free-slip") << "\n";
   for (const auto& m : sim.modules) m->log_config(log);
-  std::size_t bytes = sim.solids.bytes_per_particle() * sim.solids.size();
-  for (const auto& m : sim.modules)
-    if (const auto* g = m->group()) bytes += g->bytes_per_particle() * g->size();
+  const std::size_t bytes = storage_bytes(sim);
   log << "particle storage = " << bytes << " bytes ("
       << (sim.num_particles() ? bytes / sim.num_particles() : 0) << " bytes/particle)\n";
   log.flush();
@@ -175,6 +183,37 @@ std::string resume_state(Simulation<D>& sim, const std::string& out, std::vector
     entries.push_back(describe_snapshot(out, rel, static_cast<int>(k)));
   }
   return "parts/" + fs::path(last).filename().string();
+}
+
+// JSON has no infinity or NaN: such figures are left out of run.json.
+std::map<std::string, double> finite_only(std::map<std::string, double> f) {
+  for (auto it = f.begin(); it != f.end();) it = std::isfinite(it->second) ? std::next(it) : f.erase(it);
+  return f;
+}
+
+// The part of run.json that the run's start fixes: the case, the build, the particles as
+// generated, the modules' settings, and on resume the segments of the earlier invocations.
+template <int D>
+RunReport start_report(const Simulation<D>& sim, const LoadedCase& lc, const Execution& ex,
+                       const std::string& json_path, bool resume) {
+  RunReport r;
+  const CaseDef& cd = lc.def;
+  const Constants& c = sim.constants;
+  r.case_info = {cd.name, cd.file, D, c.dp, c.hdp, c.h(), kernel_name(c.kernel), ex.tmax, ex.tout};
+  r.build = this_build(Registry::instance().module_names());
+  r.particles = sim.num_particles();
+  r.continuum = sim.num_continuum();
+  r.solid = sim.solids.size();
+  r.particle_storage_bytes = static_cast<long>(storage_bytes(sim));
+  for (const auto& m : sim.modules) r.modules.push_back({m->name(), finite_only(m->config_figures()), {}});
+  if (resume && std::filesystem::exists(json_path)) {
+    try {
+      r.segments = read_run_json(json_path).segments;
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + "; remove it to resume without the earlier segments");
+    }
+  }
+  return r;
 }
 
 // Keeps the header and the rows of probes.csv up to time t (the snapshot resumed from), so that
@@ -212,10 +251,17 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
 
   const int threads = omp_get_max_threads();
   const std::string& out = opt.outdir;
+  const std::string json_path = out + "/run.json";
+  RunReport report = start_report(sim, lc, ex, json_path, opt.resume);
   std::vector<SnapshotEntry> entries;
   std::string resumed_from;
   if (opt.resume) resumed_from = resume_state(sim, out, entries);
+  const double t_start = sim.time;
+  const long step_start = sim.step;
 
+  // A fresh run leaves no summary of an earlier run in its folder until it writes its own.
+  std::error_code no_json;
+  if (!opt.resume) std::filesystem::remove(json_path, no_json);
   std::ofstream log(out + "/run.log", opt.resume ? std::ios::app : std::ios::trunc);
   if (!log) throw RunError(out + "/run.log: cannot write");
   if (opt.resume)
@@ -301,6 +347,37 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
   }
 
   const Clock::time_point start = Clock::now();
+  double particle_steps = 0;
+  // run.json with this invocation's segment added (status "finished" or "failed").
+  auto write_report = [&](const std::string& status, const std::string& error, double wall_s) {
+    RunSegment seg;
+    seg.resumed_from = resumed_from;
+    seg.status = status;
+    seg.error = error;
+    seg.threads = threads;
+    seg.t_start = t_start;
+    seg.t_end = sim.time;
+    seg.step_start = step_start;
+    seg.step_end = sim.step;
+    seg.wall_s = wall_s;
+    seg.particle_steps = particle_steps;
+    seg.dt_min = sim.stats.dt_min;
+    seg.dt_mean = sim.stats.steps ? sim.stats.dt_sum / sim.stats.steps : 0;
+    seg.dt_max = sim.stats.dt_max;
+    const PhaseTimes& ph = sim.phases;
+    seg.phases_s = {ph.neighbours, ph.prepare, ph.rates, ph.integrate, ph.output};
+    for (std::size_t k = 0; k < sim.modules.size() && k < ph.module.size(); ++k)
+      seg.module_s[sim.modules[k]->name()] += ph.module[k];
+    seg.peak_memory_bytes = peak_rss_bytes();
+    RunReport r = report;
+    for (std::size_t k = 0; k < sim.modules.size() && k < r.modules.size(); ++k)
+      r.modules[k].summary = finite_only(sim.modules[k]->summary_figures());
+    r.particles_end = sim.num_particles();
+    r.removed = sim.removed;
+    r.snapshots = static_cast<int>(entries.size());
+    r.segments.push_back(seg);
+    write_run_json(json_path, r);
+  };
   double last_progress = 0;
   // Output and probe times are multiples of tout and every (not sums of them), so that a
   // resumed run lands on exactly the same times.
@@ -309,7 +386,6 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
   };
   double next_out = next_multiple(sim.time, ex.tout);
   double next_probe = ex.probe_every > 0 ? next_multiple(sim.time, ex.probe_every) : 0;
-  double particle_steps = 0;
   const double t_end = ex.tmax;
   const double eps = 1e-12 * std::max(1.0, t_end);
   try {
@@ -351,6 +427,11 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
     log << "FAILED: " << e.what() << "\n"
         << "snapshots written before the failure are intact: " << entries.size() << "\n";
     log.flush();
+    // The summary is kept where it can be; the run's own error is the one reported.
+    try {
+      write_report("failed", e.what(), seconds_since(start));
+    } catch (const std::exception&) {
+    }
     throw;
   }
 
@@ -384,6 +465,7 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       << " bytes/particle incl. the program)\n";
   for (const auto& m : sim.modules) m->log_summary(log);
   log.flush();
+  write_report("finished", "", s.wall_s);
   return s;
 }
 

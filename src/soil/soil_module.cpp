@@ -238,6 +238,17 @@ void SoilModule<D>::log_config(std::ostream& os) const {
 }
 
 template <int D>
+typename Module<D>::Figures SoilModule<D>::config_figures() const {
+  const auto& cone = model_->cone();
+  return {{"rho_kg_m3", p_.rho},  {"E_Pa", p_.E},
+          {"nu", p_.nu},          {"c_Pa", p_.c},
+          {"phi_deg", p_.phi * 180 / kPi},  {"psi_deg", p_.psi * 180 / kPi},
+          {"alpha_phi", cone.alpha_phi},    {"k_c_Pa", cone.k_c},
+          {"alpha_psi", cone.alpha_psi},    {"p_wave_speed_m_s", cp_},
+          {"visco_alpha", p_.visco},        {"hourglass", p_.hourglass}};
+}
+
+template <int D>
 void SoilModule<D>::neighbours(Simulation<D>&) {
   grid_.update(g_);
   const std::size_t n = g_.size();

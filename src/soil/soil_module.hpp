@@ -34,6 +34,7 @@ class SoilModule final : public Module<D> {
   ParticleSet<D>* group() override { return &g_; }
   void setup(Simulation<D>& sim, bool fresh) override;
   void log_config(std::ostream& os) const override;
+  typename Module<D>::Figures config_figures() const override;
   void neighbours(Simulation<D>& sim) override;
   void prepare(Simulation<D>& sim) override;
   void rates(Simulation<D>& sim) override;

@@ -10,6 +10,7 @@
 
 #include "../unit/test_helpers.hpp"
 #include "core/errors.hpp"
+#include "io/run_summary.hpp"
 #include "io/snapshot.hpp"
 #include "post/measure.hpp"
 #include "post/vtk_export.hpp"
@@ -107,6 +108,41 @@ TEST(Pipeline, SnapshotsProbesMeasureAndVtkAgree) {
 
 // A run whose time step falls below dtmin stops with a RunError that names the time and the
 // step, and the snapshot written before stays readable.
+// run.json: the run's figures as run.log has them, and a resumed run adds its segment.
+TEST(Pipeline, RunJsonSummarisesTheRunAndItsResume) {
+  test::ScratchDir dir;
+  const RunSummary s = test::gencase_and_run(kSmallDamBreak, dir.str(), 0.06);
+  const RunReport first = read_run_json(dir.str() + "/run.json");
+  EXPECT_EQ(first.case_info.name, "small");
+  EXPECT_EQ(first.case_info.dp, 0.04);
+  ASSERT_EQ(first.segments.size(), 1u);
+  EXPECT_EQ(first.segments[0].status, "finished");
+  EXPECT_EQ(first.segments[0].resumed_from, "");
+  EXPECT_EQ(first.segments[0].step_end, s.steps);
+  EXPECT_EQ(first.segments[0].wall_s, s.wall_s);
+  EXPECT_EQ(first.snapshots, 4);
+  ASSERT_EQ(first.modules.size(), 1u);
+  EXPECT_EQ(first.modules[0].name, "fluid/wcsph");
+  EXPECT_GT(first.modules[0].config.at("B_Pa"), 0);
+  EXPECT_FALSE(fs::exists(dir.path / "run.json.tmp"));
+
+  RunOptions opt;
+  opt.outdir = dir.str();
+  opt.quiet = true;
+  opt.resume = true;
+  opt.tmax = 0.1;
+  const RunSummary r = run_case(opt);
+  const RunReport both = read_run_json(dir.str() + "/run.json");
+  ASSERT_EQ(both.segments.size(), 2u);
+  EXPECT_EQ(both.segments[0].step_end, s.steps);
+  EXPECT_EQ(both.segments[1].resumed_from, "parts/part_0003.h5");
+  EXPECT_EQ(both.segments[1].step_start, s.steps);
+  EXPECT_EQ(both.segments[1].step_end, r.steps);
+  EXPECT_NEAR(both.segments[1].t_end, 0.1, 1e-12);
+  EXPECT_EQ(both.snapshots, 6);
+  EXPECT_EQ(both.case_info.tmax, 0.1);
+}
+
 TEST(Pipeline, UnstableRunStopsCleanly) {
   std::string xml = kSmallDamBreak;
   xml.replace(xml.find("<execution tmax=\"0.1\" tout=\"0.02\"/>"), 35,
@@ -127,6 +163,10 @@ TEST(Pipeline, UnstableRunStopsCleanly) {
   std::stringstream ls;
   ls << log.rdbuf();
   EXPECT_NE(ls.str().find("FAILED:"), std::string::npos);
+  const RunReport rep = read_run_json(dir.str() + "/run.json");
+  ASSERT_EQ(rep.segments.size(), 1u);
+  EXPECT_EQ(rep.segments[0].status, "failed");
+  EXPECT_NE(rep.segments[0].error.find("dtmin"), std::string::npos) << rep.segments[0].error;
 }
 
 // Determinism: the same case with the same thread count gives bitwise identical snapshots (the
