@@ -11,33 +11,22 @@ Peer figure (DualSPHysics 5.4 CPU, measured on this machine kind): first 0.05 s,
 """
 import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
 import tempfile
 
+from talus_tools import run_summary
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def parse_log(path):
-    text = open(path).read()
-    def num(pattern):
-        m = re.search(pattern, text)
-        if not m:
-            sys.exit(f"{path}: no match for {pattern!r}")
-        return float(m.group(1))
-    phases = dict((k, float(v)) for k, v in re.findall(r"(neighbours|prepare|rates|integrate|output) ([0-9.]+)%", text))
-    return {
-        "wall": num(r"wall time = ([0-9.eE+-]+) s"),
-        "steps": num(r"steps = ([0-9]+)"),
-        "pss": num(r"particle-steps/s = ([0-9.eE+-]+)"),
-        "ns": num(r"ns per particle-step = ([0-9.eE+-]+)"),
-        "storage": num(r"\(([0-9]+) bytes/particle\)"),
-        "rss": num(r"\(([0-9]+) bytes/particle incl"),
-        "particles": num(r"particles = ([0-9]+)"),
-        "phases": phases,
-    }
+def run_figures(out):
+    s = run_summary.read(out)
+    storage, rss = run_summary.bytes_per_particle(s)
+    return {"wall": s["wall_s"], "steps": s["steps"], "pss": s["particle_steps_per_s"],
+            "ns": s["ns_per_particle_step"], "storage": storage, "rss": rss,
+            "particles": s["particles"]["total"], "phases": run_summary.phase_shares(s)}
 
 
 def main():
@@ -64,7 +53,7 @@ def main():
             for _ in range(args.repeat):
                 subprocess.run([args.talus, "run", out, "--threads", th, "--tmax", tmax, "--quiet"],
                                check=True, stderr=subprocess.DEVNULL)
-                runs.append(parse_log(os.path.join(out, "run.log")))
+                runs.append(run_figures(out))
             med = {k: statistics.median(r[k] for r in runs) for k in ("wall", "steps", "pss", "ns", "storage", "rss", "particles")}
             ph = {k: statistics.median(r["phases"].get(k, 0) for r in runs) for k in runs[0]["phases"]}
             rows.append((tmax, th, med, ph, [r["wall"] for r in runs]))

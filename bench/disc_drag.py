@@ -21,16 +21,13 @@ for a smooth one): for reference, the check here is the convergence in n.
   bench/disc_drag.py --sizes 4,8 --set hourglass=0
 """
 import argparse
-import csv
 import os
-import re
 import subprocess
 import tempfile
 import time
 
-import footing  # bench/footing.py: the options the soil-body benches share
+from talus_tools import bodies, footing, run_summary
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 D, C = 0.2, 1.0e4
 SPEED = 0.01  # m/s
 RANDOLPH_HOULSBY_ROUGH = 11.94
@@ -81,12 +78,12 @@ def make_case(n, soil_set, travel, channel="box"):
 
 def drag_per_bin(bodies_csv, travel, bin_m=0.005):
     """Mean -fx / (c D) over each bin_m of travel (ux is the disc's displacement)."""
-    rows = list(csv.DictReader(open(bodies_csv)))
+    disc = bodies.body(bodies.read(bodies_csv), "disc", bodies_csv)
     b = 1000 * bin_m
     k_max = int(round(travel / bin_m))
     means = []
     for k in range(k_max):
-        f = [-float(r["fx"]) / (C * D) for r in rows if b * k < 1000 * float(r["ux"]) <= b * (k + 1) + 1e-9]
+        f = [-fx / (C * D) for fx, ux in zip(disc["fx"], disc["ux"]) if b * k < 1000 * ux <= b * (k + 1) + 1e-9]
         means.append(sum(f) / len(f) if f else float("nan"))
     return means
 
@@ -121,9 +118,7 @@ def main():
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         wall = time.time() - t0
         f = drag_per_bin(os.path.join(run, "bodies.csv"), args.travel, args.bin)
-        log = open(os.path.join(run, "run.log")).read()
-        m = re.search(r"particle-steps/s = ([0-9.eE+]+)", log)
-        rate = "%.2f M" % (float(m.group(1)) / 1e6) if m else "?"
+        rate = "%.2f M" % (run_summary.read(run)["particle_steps_per_s"] / 1e6)
         k = max(1, int(round(args.steady / args.bin)))
         results.append((n, f, sum(f[-k:]) / k, sum(f) / len(f), wall, rate))
     ref, ref_mean = results[-1][2], results[-1][3]

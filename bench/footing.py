@@ -12,64 +12,13 @@ settlement, the last of those against 5.14, the wall time and the particle-steps
   bench/footing.py --dps 0.02 --set visco=0.3
 """
 import argparse
-import csv
-import math
 import os
-import re
 import subprocess
 import tempfile
 import time
-import xml.etree.ElementTree as ET
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CASE = os.path.join(ROOT, "xml_cases", "footing_prandtl.xml")
-B, C = 0.2, 1.0e4  # the case's footing width (m) and cohesion (Pa)
-PRANDTL = 2 + math.pi
-
-
-def make_case(dp, speed, settle_mm, soil_set):
-    root = ET.parse(CASE).getroot()
-    root.find("constants").set("dp", repr(dp))
-    soil = root.find("materials/soil")
-    for k, v in soil_set:
-        soil.set(k, v)
-    for box in root.findall("geometry/box"):
-        if box.get("name") == "footing":  # 3 dp thick above the soil's surface at y = 0.5
-            x1 = box.get("max").split()[0]
-            box.set("max", "%s %r" % (x1, 0.5 + 3 * dp))
-    duration = settle_mm / 1000.0 / speed
-    rect = root.find("motion/body/rect")
-    rect.set("duration", repr(duration))
-    rect.set("vel", "0 %r" % -speed)
-    ex = root.find("execution")
-    ex.set("tmax", repr(duration))
-    ex.set("tout", repr(duration / 4))
-    root.find("output").set("bodies_every", repr(duration / 100))
-    return ET.tostring(root, encoding="unicode")
-
-
-def pressure_per_mm(bodies_csv, settle_mm):
-    """Mean q/c over each mm of settlement (uy is the footing's displacement, negative down)."""
-    rows = list(csv.DictReader(open(bodies_csv)))
-    means = []
-    for k in range(settle_mm):
-        q = [float(r["fy"]) / (B * C) for r in rows if k < -1000 * float(r["uy"]) <= k + 1 + 1e-9]
-        means.append(sum(q) / len(q) if q else float("nan"))
-    return means
-
-
-def add_run_args(ap):
-    """The options every soil-body bench shares: --set, --threads, --outdir, --talus."""
-    ap.add_argument("--set", action="append", default=[], metavar="ATTR=VALUE",
-                    help="an attribute of <soil> (repeatable)")
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--outdir")
-    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
-
-
-def soil_settings(args):
-    """--set ATTR=VALUE options as (attr, value) pairs."""
-    return [tuple(s.split("=", 1)) for s in args.set]
+from talus_tools import run_summary
+from talus_tools.footing import B, PRANDTL, add_run_args, make_case, pressure_per_mm, soil_settings
 
 
 def main():
@@ -97,11 +46,10 @@ def main():
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             wall = time.time() - t0
             q = pressure_per_mm(os.path.join(run, "bodies.csv"), args.settle)
-            log = open(os.path.join(run, "run.log")).read()
-            m = re.search(r"particle-steps/s = ([0-9.eE+]+)", log)
+            pss = run_summary.read(run)["particle_steps_per_s"]
             print("| %.0f | %g | %s | %+.1f %% | %.0f | %s M |" % (
                 B / dp, speed, " / ".join("%.2f" % v for v in q), 100 * (q[-1] / PRANDTL - 1), wall,
-                "%.2f" % (float(m.group(1)) / 1e6) if m else "?"))
+                "%.2f" % (pss / 1e6)))
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The hard-case suite (issue "Reliable under bad input, crashes and long runs", item 6): four
-runs that push the solver where it breaks first, each checked by tools/hard_case_checks.py for
+runs that push the solver where it breaks first, each checked by talus_tools.hard_case_checks for
 no NaN, no lost particle, bounded total energy and no interpenetration beyond 5 % of dp.
 
   slope_huge_rocks   the study's 45 deg slope with huge (0.4 m) rocks, H45 of
@@ -16,7 +16,7 @@ no NaN, no lost particle, bounded total energy and no interpenetration beyond 5 
 --quick (CI, about 2 minutes on 2 cores): the slope with rocks to 1 s, the stack to 2 s and the
 rock onto the pile as above. The cohesive slope is left out: CTest tcase2_cohesive_slope runs
 the same case to 6 s and asserts its run, its particles and its energy bound
-(tests/validation/tcase2_check.py). --dp sets the slope's resolution (default 0.1 m, 21,000
+(tools/talus_tools/tcases/tcase2_check.py). --dp sets the slope's resolution (default 0.1 m, 21,000
 particles; the study's 0.05 m has 70,000). Prints one line per check and a table with the wall time of
 each case; exits 1 when a check fails.
 """
@@ -28,9 +28,9 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import hard_case_checks  # noqa: E402
+from talus_tools import hard_case_checks
+from talus_tools.errors import ReadError
+from talus_tools.paths import DEFAULT_TALUS, REPO, XML_CASES
 
 
 def with_tmax(src, dst, tmax, tout=None):
@@ -50,10 +50,10 @@ def cases(args, work):
     slope_t = 1.0 if args.quick else 5.0
     stack_t = 2.0 if args.quick else 10.0
     gen = os.path.join(work, "study")
-    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), gen, "--dp", str(args.dp),
+    subprocess.run([sys.executable, os.path.join(REPO, "tools", "study_cases.py"), gen, "--dp", str(args.dp),
                     "--tmax", str(slope_t), "--tout", "0.25", "--angles", "45", "--schemes", "H"],
                    check=True, stdout=subprocess.DEVNULL)
-    xc = os.path.join(ROOT, "xml_cases")
+    xc = XML_CASES
     # (name, case file, the snapshot groups whose energy counts: the DEM cases' idle water
     # tank, there only because a case needs a continuum, is left out)
     out = [("slope_huge_rocks", os.path.join(gen, "H45.xml"), None)]
@@ -68,12 +68,12 @@ def cases(args, work):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "hard_cases"))
+    ap.add_argument("--out", default=os.path.join(REPO, "out", "hard_cases"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--dp", type=float, default=0.1)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default="")
-    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
+    ap.add_argument("--talus", default=DEFAULT_TALUS)
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     work = tempfile.mkdtemp(prefix="cases_", dir=args.out)
@@ -91,7 +91,7 @@ def main():
         try:
             fig = hard_case_checks.analyse(run, groups)
             res = hard_case_checks.checks(fig)
-        except hard_case_checks.CheckError as e:
+        except (hard_case_checks.CheckError, ReadError) as e:
             res = [("readable", False, str(e))]
         res.insert(0, ("exit 0", rc == 0, "talus run exit %d" % rc))
         for check, ok, text in res:

@@ -16,15 +16,14 @@ noise; prints the median wall time of each and their ratio.
 """
 import argparse
 import os
-import re
 import statistics
 import subprocess
-import sys
 import tempfile
 
+from talus_tools import run_summary
+from talus_tools.case_xml import set_attr
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import set_attr  # noqa: E402
 
 
 def build(name, modules):
@@ -41,8 +40,7 @@ def wall(talus, case, out, tmax, threads):
     subprocess.run([talus, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
     subprocess.run([talus, "run", out, "--quiet", "--tmax", str(tmax), "--threads", str(threads)],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    m = re.search(r"wall time = ([0-9.eE+-]+) s", open(os.path.join(out, "run.log")).read())
-    return float(m.group(1))
+    return run_summary.read(out)["wall_s"]
 
 
 def modules_of(exe):

@@ -2,7 +2,7 @@
 """What the periodic-x support costs a case that is not periodic: T-Case 1
 (xml_cases/tcase1_granular_collapse_E084.xml) at dp 4 mm to --tmax, run by two binaries
 alternated (old, new, old, new, ...), --runs each; prints each run's ns per particle-step from
-run.log (wall) and its CPU seconds (user + system, from wait4), and the ratios of the medians
+run.json (wall; both builds must write it) and its CPU seconds (user + system, from wait4), and the ratios of the medians
 (new / old). On a shared machine the CPU time of a one-thread run (--threads 1) is the steadier
 figure: another job's load stretches wall time far more than it does CPU time.
 
@@ -14,6 +14,8 @@ import re
 import statistics
 import subprocess
 import tempfile
+
+from talus_tools import run_summary
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 CASE = os.path.join(ROOT, "xml_cases", "tcase1_granular_collapse_E084.xml")
@@ -48,8 +50,7 @@ def main():
                 _, status, ru = os.wait4(p.pid, 0)
                 assert status == 0, "run failed"
                 cpu = ru.ru_utime + ru.ru_stime
-                log = open(os.path.join(out, "run.log")).read()
-                ns = float(re.search(r"ns per particle-step = ([0-9.eE+-]+)", log).group(1))
+                ns = run_summary.read(out)["ns_per_particle_step"]
                 times[which].append(ns)
                 cpus[which].append(cpu)
                 print("%s run %d: %.1f ns per particle-step (wall), %.2f s CPU" % (which, k + 1, ns, cpu),

@@ -19,6 +19,8 @@ import statistics
 import subprocess
 import tempfile
 
+from talus_tools import run_summary
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -26,11 +28,8 @@ def run(talus, case, out, tmax, threads):
     subprocess.run([talus, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
     subprocess.run([talus, "run", out, "--quiet", "--tmax", str(tmax), "--threads", str(threads)],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    log = open(os.path.join(out, "run.log")).read()
-    wall = float(re.search(r"wall time = ([0-9.eE+-]+) s", log).group(1))
-    ns = float(re.search(r"ns per particle-step = ([0-9.eE+-]+)", log).group(1))
-    steps = int(re.search(r"steps = (\d+)", log).group(1))
-    return wall, ns, steps
+    s = run_summary.read(out)
+    return s["wall_s"], s["ns_per_particle_step"], s["steps"]
 
 
 def main():

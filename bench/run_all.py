@@ -8,7 +8,7 @@ OUT/bench_table.md:
   bytes per particle (the particle columns, and the peak resident memory of the process), and
   the share of the run in each phase (neighbour search, wall extrapolation, interactions,
   integration, output) and in the rigid bodies (their loads, stepping and DEM sub-steps),
-  all from run.log.
+  all from run.json.
 
   bench/run_all.py [--out out/bench] [--repeat 3] [--full] [--talus build/release/talus]
 
@@ -19,10 +19,11 @@ the issue's figures: T-Case 1 to 1 s (its 60 s target), the slope to 5 s, the da
 """
 import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
+
+from talus_tools import run_summary
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -40,26 +41,13 @@ def case_files(full):
              5.0 if full else 0.5)]
 
 
-def parse_log(path):
-    text = open(path).read()
-
-    def grab(pattern, cast=float, default=None):
-        m = re.findall(pattern, text)
-        return cast(m[-1]) if m else default
-
-    ph = re.findall(r"phases: neighbours (\S+)%, prepare (\S+)%, rates (\S+)%, integrate (\S+)%, output (\S+)%", text)
-    mods = re.findall(r"modules \(share of the run, all their hooks\): (.*)", text)
-    rigid = 0.0
-    if mods:
-        for part in mods[-1].split(","):
-            name, share = part.strip().rsplit(" ", 1)
-            if name.startswith("rigid/"):
-                rigid += float(share.rstrip("%"))
-    return {"particles": grab(r"particles = (\d+) \(", int), "steps": grab(r"steps = (\d+), snapshots", int),
-            "wall": grab(r"wall time = (\S+) s"), "ps": grab(r"particle-steps/s = (\S+),"),
-            "ns": grab(r"ns per particle-step = (\S+)"), "col_b": grab(r"particle storage = \d+ bytes \((\d+) bytes", int),
-            "rss_b": grab(r"peak memory = \d+ bytes \((\d+) bytes", int),
-            "phases": [float(v) for v in ph[-1]] if ph else None, "rigid": rigid}
+def run_figures(out):
+    s = run_summary.read(out)
+    col_b, rss_b = run_summary.bytes_per_particle(s)
+    rigid = sum(share for name, share in run_summary.module_shares(s).items() if name.startswith("rigid/"))
+    return {"particles": s["particles"]["total"], "steps": s["steps"], "wall": s["wall_s"],
+            "ps": s["particle_steps_per_s"], "ns": s["ns_per_particle_step"], "col_b": col_b, "rss_b": rss_b,
+            "phases": list(run_summary.phase_shares(s).values()), "rigid": rigid}
 
 
 def main():
@@ -83,7 +71,7 @@ def main():
                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
                 if rc != 0:
                     sys.exit(f"run_all: {label}, {threads} threads: talus run exit {rc} ({d}/run.log)")
-                r = parse_log(os.path.join(d, "run.log"))
+                r = run_figures(d)
                 runs.setdefault((k, threads), []).append(r)
                 print(f"run_all: repeat {rep + 1}: {label}, {threads} thread(s): {r['wall']:.2f} s, "
                       f"{r['ns']:.0f} ns per particle-step", flush=True)

@@ -5,7 +5,7 @@
 Generates the dam break (xml_cases/dambreak2d.xml) at several dp, from about 6,000 to about
 1,000,000 particles (walls included), and runs each for about --particle-steps particle-steps
 (at least 40 steps; tmax scaled with dp, since dt is proportional to dp) with --threads threads,
---repeat times, keeping the median wall time. Prints, from run.log:
+--repeat times, keeping the median wall time. Prints, from run.json:
 particles, steps, wall time, ns per particle-step, particle-steps per second, bytes per
 particle of the particle columns and of the whole process, and the ratio of ns per
 particle-step to the smallest case's. The first steps of a dam break are its most regular
@@ -13,7 +13,7 @@ particle-step to the smallest case's. The first steps of a dam break are its mos
 
   bench/scaling.py [--dps 0.02,0.01,0.005,0.0025,0.0015] [--particle-steps 4e7] [--repeat 3]
 
-Another case: --case XML with --dt-per-dp, its time step per metre of dp (run.log gives dt).
+Another case: --case XML with --dt-per-dp, its time step per metre of dp (run.json gives dt_mean).
 The soil (T-Case 1, E = 0.84 MPa: dt = 2.9e-5 s at dp = 2 mm), 10 thousand to 1 million soil
 particles:
 
@@ -24,12 +24,12 @@ import argparse
 import os
 import re
 import subprocess
-import sys
 import tempfile
 
+from talus_tools import run_summary
+from talus_tools.case_xml import set_attr
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import set_attr  # noqa: E402
 DT_PER_DP = 3.2e-5 / 0.01  # s per m of dp: the dam break's dt at dp = 0.01 m is about 3.2e-5 s
 
 
@@ -55,18 +55,15 @@ def main():
             [args.talus, "gencase", case, d, "--force"], check=True, capture_output=True, text=True).stdout).group(1))
         steps = max(40, int(args.particle_steps / n))
         tmax = steps * args.dt_per_dp * float(dp)
-        logs = []
+        summaries = []
         for _ in range(args.repeat):
             subprocess.run([args.talus, "run", d, "--quiet", "--tmax", "%.6g" % tmax, "--threads", str(args.threads)],
                            check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            log = open(os.path.join(d, "run.log")).read()
-            logs.append((float(re.search(r"wall time = ([0-9.eE+-]+) s", log).group(1)), log))
-        log = sorted(logs)[len(logs) // 2][1]
-        g = lambda p: float(re.search(p, log).group(1))  # noqa: E731
-        rows.append({"dp": dp, "n": int(g(r"particles = ([0-9]+)")), "steps": int(g(r"steps = ([0-9]+)")),
-                     "wall": g(r"wall time = ([0-9.eE+-]+) s"), "ns": g(r"ns per particle-step = ([0-9.eE+-]+)"),
-                     "pss": g(r"particle-steps/s = ([0-9.eE+-]+)"), "store": int(g(r"\(([0-9]+) bytes/particle\)")),
-                     "rss": int(g(r"\(([0-9]+) bytes/particle incl"))})
+            summaries.append(run_summary.read(d))
+        s = sorted(summaries, key=lambda s: s["wall_s"])[len(summaries) // 2]
+        store, rss = run_summary.bytes_per_particle(s)
+        rows.append({"dp": dp, "n": s["particles"]["total"], "steps": s["steps"], "wall": s["wall_s"],
+                     "ns": s["ns_per_particle_step"], "pss": s["particle_steps_per_s"], "store": store, "rss": rss})
         r = rows[-1]
         print("dp %s: %d particles, %d steps, %.2f s, %.0f ns/particle-step" % (dp, r["n"], r["steps"], r["wall"], r["ns"]), flush=True)
     base = rows[0]["ns"]

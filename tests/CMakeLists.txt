@@ -202,20 +202,20 @@ if("soil" IN_LIST TALUS_MODULES)
             $<TARGET_FILE:talus>)
   set_tests_properties(full_disk_stops_cleanly PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
   # T-Case 1 (xml_cases/tcase1_granular_collapse_E084.xml, the validated soil configuration) at
-  # dp 4 mm, with the coarse tolerances of tcase1_check.py.
+  # dp 4 mm, with the coarse tolerances of talus_tools/tcases/tcase1_check.py.
   add_test(NAME tcase1_collapse_dp4mm
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase1_check.py
+    COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase1_check
             $<TARGET_FILE:talus> --dp 0.004)
   set_tests_properties(tcase1_collapse_dp4mm PROPERTIES LABELS validation)
   # T-Case 2: the stable twin, the failing slope to 5 s, the SPH FoS within 10 % of Bishop.
   add_test(NAME tcase2_cohesive_slope
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase2_check.py
+    COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase2_check
             $<TARGET_FILE:talus>)
   set_tests_properties(tcase2_cohesive_slope PROPERTIES LABELS validation)
   # The stable slope with strain softening: its SPH FoS between Bishop's residual and peak
   # (a bisection, about 7 min).
   add_test(NAME tcase2_softening
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase2_softening_check.py
+    COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase2_softening_check
             $<TARGET_FILE:talus>)
   set_tests_properties(tcase2_softening PROPERTIES LABELS long)
   if("rigid" IN_LIST TALUS_MODULES)
@@ -254,11 +254,17 @@ if("soil" IN_LIST TALUS_MODULES)
   endif()
   # T-Case 1 at full resolution (dp 2 mm), the validated configuration with Bui's E = 0.84 MPa.
   # (The 8.4 MPa case takes 6x the steps and has not been measured in this configuration at
-  # dp 2 mm; bench/tcase1.py --case xml_cases/tcase1_granular_collapse.xml reports it.)
+  # dp 2 mm; tools/talus_tools/tcases/tcase1_bench.py --case xml_cases/tcase1_granular_collapse.xml reports it.)
   foreach(case tcase1_granular_collapse_E084)
     add_test(NAME ${case}_dp2mm
-      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/tcase1_check.py
+      COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase1_check
               $<TARGET_FILE:talus> --dp 0.002 --case ${case})
     set_tests_properties(${case}_dp2mm PROPERTIES LABELS long)
   endforeach()
 endif()
+
+# The Python tests import the tools' package (tools/talus_tools) from the tree under test, not
+# from wherever tools/setup.sh installed it (pip install -e in another checkout).
+get_directory_property(talus_tests TESTS)
+set_property(TEST ${talus_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+             "PYTHONPATH=path_list_prepend:${PROJECT_SOURCE_DIR}/tools")

@@ -13,12 +13,13 @@ final displacement, rotation and speed. Errors print one line and exit with stat
 numpy, matplotlib and h5py only.
 """
 import argparse
-import csv
-import glob
 import os
 import sys
 
 import numpy as np
+
+from talus_tools import ReadError, snapshots
+from talus_tools import bodies as bodies_csv
 
 
 def fail(msg):
@@ -29,19 +30,9 @@ def fail(msg):
 def read_bodies(path):
     """{name: {column: array}} from bodies.csv, in body order."""
     try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"{path}: {e.strerror} (a run with rigid bodies writes it)")
-    if not rows:
-        fail(f"{path}: no rows")
-    out = {}
-    for r in rows:
-        name = r.pop("name")
-        d = out.setdefault(name, {})
-        for k, v in r.items():
-            d.setdefault(k, []).append(float(v))
-    return {n: {k: np.array(v) for k, v in d.items()} for n, d in out.items()}
+        return bodies_csv.read(path)
+    except ReadError as e:
+        fail(str(e))
 
 
 def main():
@@ -68,7 +59,7 @@ def main():
     import matplotlib.pyplot as plt
     import h5py
 
-    snaps = sorted(glob.glob(os.path.join(args.outdir, "parts", "part_*.h5")))
+    snaps = snapshots.paths(args.outdir, required=False)
     if args.csv:
         if not snaps:
             fail(f"{args.outdir}/parts: no snapshots")

@@ -11,28 +11,20 @@ comparison (--release, docs/validation.md), and prints the errors with and witho
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_REF = os.path.join(HERE, "..", "reference", "martin_moyce_1952_dambreak.csv")
+from talus_tools import ReadError, run_summary
+from talus_tools import probes as probes_csv
+from talus_tools.paths import REFERENCE
 
-
-def case_dp(outdir):
-    """dp from run.log (the run's own record of its configuration)."""
-    with open(os.path.join(outdir, "run.log")) as f:
-        for line in f:
-            m = re.match(r"dp = ([0-9.eE+-]+) m", line)
-            if m:
-                return float(m.group(1))
-    sys.exit(f"{outdir}/run.log: no 'dp =' line")
+DEFAULT_REF = os.path.join(REFERENCE, "martin_moyce_1952_dambreak.csv")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("outdir", help="output directory of `talus run` (probes.csv, run.log)")
+    ap.add_argument("outdir", help="output directory of `talus run` (probes.csv, run.json)")
     ap.add_argument("--width", type=float, default=1.0, help="initial column width a [m] (default 1)")
     ap.add_argument("--tank", type=float, default=4.0,
                     help="tank length [m]: experimental points beyond it are not shown (default 4)")
@@ -47,12 +39,14 @@ def main():
     import matplotlib.pyplot as plt
 
     csv = os.path.join(args.outdir, "probes.csv")
-    with open(csv) as f:
-        header = f.readline().strip().split(",")
-    d = np.genfromtxt(csv, delimiter=",", names=True)
-    if "front" not in d.dtype.names:
+    try:
+        d = probes_csv.read(csv)
+        dp = run_summary.read(args.outdir)["case"]["dp"]
+    except ReadError as e:
+        sys.exit(f"plot_dambreak.py: error: {e}")
+    if "front" not in d:
         sys.exit(f"{csv}: no 'front' probe column (the case needs <front name=\"front\" .../>)")
-    g, a, dp = 9.81, args.width, case_dp(args.outdir)
+    g, a = 9.81, args.width
     T = d["time"] * np.sqrt(2 * g / a)
     Z = (d["front"] + dp / 2) / a
 
@@ -83,11 +77,9 @@ def main():
     ax.legend()
 
     ax = axes[1]
-    # genfromtxt drops the '.' of "Pwall.p"; plot by column index with the CSV's own names.
-    data = np.genfromtxt(csv, delimiter=",", skip_header=1, ndmin=2)
-    pcols = [k for k, c in enumerate(header) if c.endswith(".p")]
-    for k in pcols:
-        ax.plot(data[:, 0], data[:, k] / 1e3, label=header[k])
+    pcols = [c for c in d if c.endswith(".p")]
+    for c in pcols:
+        ax.plot(d["time"], d[c] / 1e3, label=c)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("pressure [kPa]")
     ax.set_title("point probes", loc="left")

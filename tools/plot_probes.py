@@ -10,30 +10,17 @@ dot (a front probe) is its own panel. Units are SI (s, m, m/s, Pa, kg/m^3).
 import argparse
 import sys
 
-import numpy as np
+from talus_tools import ReadError, probes
 
 UNITS = {"p": "Pa", "rho": "kg/m³", "vx": "m/s", "vy": "m/s", "vz": "m/s", "x": "m", "y": "m",
          "z": "m", "ux": "m", "uy": "m", "uz": "m", "R": "m"}
 
 
-def read_csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    if not header or header[0] != "time":
-        sys.exit(f"{path}: not a probe CSV (first column must be 'time')")
-    data = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
-    if data.size == 0:
-        sys.exit(f"{path}: no samples")
-    if data.shape[1] != len(header):
-        sys.exit(f"{path}: {data.shape[1]} columns per row, header has {len(header)}")
-    return header, data
-
-
 def group(header):
     groups = {}
-    for k, name in enumerate(header[1:], start=1):
+    for name in header[1:]:
         probe, _, var = name.partition(".")
-        groups.setdefault(probe, []).append((var or "position", k))
+        groups.setdefault(probe, []).append((var or "position", name))
     return groups
 
 
@@ -48,20 +35,23 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    header, data = read_csv(args.csv)
-    groups = group(header)
+    try:
+        data = probes.read(args.csv)
+    except ReadError as e:
+        sys.exit(f"plot_probes.py: error: {e}")
+    groups = group(list(data))
     if args.probes:
         wanted = args.probes.split(",")
         missing = [p for p in wanted if p not in groups]
         if missing:
             sys.exit(f"{args.csv}: no probe named {', '.join(missing)}; have {', '.join(groups)}")
         groups = {p: groups[p] for p in wanted}
-    t = data[:, 0]
+    t = data["time"]
     fig, axes = plt.subplots(len(groups), 1, figsize=(8, 2.6 * len(groups)), sharex=True, squeeze=False)
     for ax, (probe, cols) in zip(axes[:, 0], groups.items()):
-        for var, k in cols:
+        for var, name in cols:
             unit = UNITS.get(var, "m")
-            ax.plot(t, data[:, k], label=f"{var} [{unit}]")
+            ax.plot(t, data[name], label=f"{var} [{unit}]")
         ax.set_title(probe, loc="left", fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best")

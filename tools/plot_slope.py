@@ -11,12 +11,13 @@ snapshot's time. Errors print one line and exit 1. As a module: velocity_panel(a
 draws one snapshot (tools/study_figures.py uses it for the study's Fig. 6).
 """
 import argparse
-import csv
-import glob
 import os
 import sys
 
 import numpy as np
+
+from talus_tools import ReadError, snapshots
+from talus_tools import probes as probes_csv
 
 
 def fail(msg):
@@ -25,13 +26,8 @@ def fail(msg):
 
 
 def snapshot_times(outdir):
-    import h5py
-    snaps = sorted(glob.glob(os.path.join(outdir, "parts", "part_*.h5")))
-    times = []
-    for s in snaps:
-        with h5py.File(s, "r") as h:
-            times.append(float(h.attrs["time"]))
-    return snaps, np.array(times)
+    snaps = snapshots.paths(outdir, required=False)
+    return snaps, np.array([snapshots.time_of(s) for s in snaps])
 
 
 def velocity_panel(ax, snapshot, title_prefix=""):
@@ -64,12 +60,11 @@ def main():
     ppath = os.path.join(args.outdir, "probes.csv")
     if not os.path.exists(ppath):
         fail(f"{ppath}: missing")
-    with open(ppath, newline="") as f:
-        rows = list(csv.reader(f))
-    head = rows[0]
-    data = np.array([[float(v) for v in r] for r in rows[1:] if len(r) == len(head)])
-    col = {name: data[:, k] for k, name in enumerate(head)}
-    probes = [c[:-2] for c in head if c.endswith(".R")]
+    try:
+        col = probes_csv.read(ppath)
+    except ReadError as e:
+        fail(str(e))
+    probes = [c[:-2] for c in col if c.endswith(".R")]
     if not probes:
         fail(f"{ppath}: no material probe (no column NAME.R)")
 

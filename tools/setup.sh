@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what Talus needs on Debian/Ubuntu (only what is missing). Safe to run again.
-#   tools/setup.sh           the solver and its Python tools, then builds the release preset
+#   tools/setup.sh           the solver and its Python tools (talus_tools, pip install -e .),
+#                            then builds the release preset
 #   tools/setup.sh --tests   also what the test suite needs: ParaView and Xvfb (ParaView is
 #                            tested as a client), clang 14 with libFuzzer (the fuzz stage);
 #                            it builds nothing, as tools/test.sh builds what it tests
@@ -10,7 +11,7 @@ tests=0
 for a in "$@"; do
   case "$a" in
     --tests) tests=1 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "setup: unknown option '$a' (expected --tests)" >&2; exit 2 ;;
   esac
 done
@@ -33,11 +34,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
-# Python tools: numpy, h5py, matplotlib.
-if ! python3 -c "import numpy, h5py, matplotlib" >/dev/null 2>&1; then
-  echo "setup: installing numpy h5py matplotlib"
-  python3 -m pip install --quiet numpy h5py matplotlib 2>/dev/null ||
-    python3 -m pip install --quiet --break-system-packages numpy h5py matplotlib
+# Python tools: the package talus_tools (tools/talus_tools, pyproject.toml) installed in place,
+# with numpy, h5py and matplotlib; again if the one installed is another checkout's.
+here=$(pwd)
+installed=$(cd / && python3 -c "import numpy, h5py, matplotlib, talus_tools; print(talus_tools.__file__)" 2>/dev/null || true)
+if [ "$installed" != "$here/tools/talus_tools/__init__.py" ]; then
+  echo "setup: installing the Python tools (pip install -e .: talus_tools, numpy, h5py, matplotlib)"
+  python3 -m pip install --quiet -e "$here" 2>/dev/null ||
+    python3 -m pip install --quiet --break-system-packages -e "$here"
 fi
 
 if [ $tests = 1 ]; then

@@ -18,14 +18,14 @@ and exit 1. numpy, matplotlib and h5py only.
 """
 import argparse
 import csv
-import glob
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import plot_slope  # noqa: E402
+import plot_slope
+from talus_tools import ReadError
+from talus_tools import probes as probes_csv
 
 SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
 COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
@@ -37,11 +37,10 @@ def fail(msg):
 
 
 def read_probes(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    head = rows[0]
-    data = np.array([[float(v) for v in r] for r in rows[1:] if len(r) == len(head)])
-    return {h: data[:, k] for k, h in enumerate(head)}
+    try:
+        return probes_csv.read(path)
+    except ReadError as e:
+        fail(str(e))
 
 
 def main():

@@ -31,10 +31,7 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bench"))
-import footing  # noqa: E402
+from talus_tools import footing
 
 SETTLE_MM = {0: 6, 20: 14}
 SPEED = 0.01        # m/s

@@ -21,14 +21,10 @@ run-out 0.314 / 0.319 / 0.328 m does not (its change grows from 5 to 9 mm), so t
 on the run-out, which docs/validation.md reports as an open finding.
 """
 import argparse
-import os
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bench"))
-import column_phi30  # noqa: E402
+from talus_tools import column_phi30
 
 FINE = {"runout_m": 0.3275, "surface_angle_deg": 19.80}   # dp 1 mm, bench/column_phi30.py
 TOL_ANGLE_DEG = 1.5

@@ -26,10 +26,10 @@ import tempfile
 
 import h5py
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import set_attr  # noqa: E402
+from talus_tools import snapshots
+from talus_tools.case_xml import set_attr
+from talus_tools.paths import XML_CASES
+
 SKIP = 77
 
 
@@ -50,7 +50,7 @@ def main():
 
     work = tempfile.mkdtemp(prefix="talus_fulldisk_work_")
     try:
-        xml = open(os.path.join(ROOT, "xml_cases", "dambreak2d.xml")).read()
+        xml = open(os.path.join(XML_CASES, "dambreak2d.xml")).read()
         xml = set_attr(xml, "constants", "dp", "0.02")
         case = os.path.join(work, "db.xml")
         open(case, "w").write(xml)
@@ -60,7 +60,7 @@ def main():
         lines = [l for l in r.stderr.splitlines() if l.strip()]
         check(r.returncode == 1, "run on a full disk exits 1 (got %d)" % r.returncode)
         check(len(lines) == 1 and "disk full" in lines[0], "one stderr line naming the full disk: %r" % lines)
-        parts = sorted(glob.glob(os.path.join(out, "parts", "part_*.h5")))
+        parts = snapshots.paths(out, required=False)
         times = []
         for p in parts:
             try:

@@ -34,7 +34,6 @@ particles' stress, against tan(beta) (below) and sin(phi) (above); the accelerat
 against a. Exits 1 if a check fails.
 """
 import argparse
-import glob
 import math
 import os
 import shutil
@@ -44,6 +43,8 @@ import tempfile
 
 import h5py
 import numpy as np
+
+from talus_tools import snapshots
 
 H = 0.08
 PERIOD = 0.2
@@ -85,9 +86,9 @@ def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_she
 """
 
 
-def snapshots(run):
+def read_snapshots(run):
     out = []
-    for p in sorted(glob.glob(os.path.join(run, "parts", "part_*.h5"))):
+    for p in snapshots.paths(run):
         with h5py.File(p, "r") as f:
             g = f["soil"]
             out.append(dict(t=float(f.attrs["time"]), removed=int(f.attrs["removed"]),
@@ -104,7 +105,7 @@ def run_case(exe, tmp, name, beta, a):
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
     subprocess.run([exe, "run", out, "--quiet", "--threads", str(a.threads)], check=True,
                    stdout=subprocess.DEVNULL, env=env)
-    return snapshots(out)
+    return read_snapshots(out)
 
 
 def figures(snaps, beta, dp):

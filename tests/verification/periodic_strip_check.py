@@ -18,7 +18,6 @@
 Exits 1 if a check fails.
 """
 import argparse
-import glob
 import os
 import shutil
 import subprocess
@@ -27,6 +26,8 @@ import tempfile
 
 import h5py
 import numpy as np
+
+from talus_tools import snapshots
 
 L = 0.2
 G = 9.81
@@ -76,7 +77,7 @@ def run(exe, tmp, name, group, xml):
     subprocess.run([exe, "run", out, "--quiet", "--threads", "2"], check=True,
                    stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS="2"))
     snaps = []
-    for p in sorted(glob.glob(os.path.join(out, "parts", "part_*.h5"))):
+    for p in snapshots.paths(out):
         with h5py.File(p, "r") as f:
             grp = f[group]
             s = dict(t=float(f.attrs["time"]), removed=int(f.attrs["removed"]))

@@ -32,9 +32,9 @@ LONG = {
     "./tools/setup.sh --tests && ./tools/test.sh": "the test suite itself",
     "./tools/run_case.sh dambreak2d": "3-6 min",
     "./tools/run_case.sh tcase1_granular_collapse": "about 5 min",
-    "python3 tools/tcase1_analysis.py out/tcase1_granular_collapse --png out/tcase1.png":
+    "python3 -m talus_tools.tcases.tcase1 out/tcase1_granular_collapse --png out/tcase1.png":
         "needs the 5-minute T-Case 1 run before it",
-    "python3 tools/srf_sweep.py xml_cases/tcase2_cohesive_slope.xml --bisect 0.8 1.0 --outdir out/srf":
+    "python3 -m talus_tools.srf_sweep xml_cases/tcase2_cohesive_slope.xml --bisect 0.8 1.0 --outdir out/srf":
         "a bisection of several 10-s runs, about 10 min",
     "python3 bench/hard_cases.py --quick": "about 2 min; CTest hard_cases_quick runs it",
     "python3 bench/run_all.py": "the benchmark table, about 15 min",

@@ -20,6 +20,8 @@ import time
 import h5py
 import numpy as np
 
+from talus_tools import run_summary, snapshots
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
@@ -78,7 +80,7 @@ def gencase(talus, case, out):
 
 def compare(name, ref, got):
     problems = []
-    rf, gf = sorted(glob.glob(ref + "/parts/part_*.h5")), sorted(glob.glob(got + "/parts/part_*.h5"))
+    rf, gf = snapshots.paths(ref, required=False), snapshots.paths(got, required=False)
     if [os.path.basename(f) for f in rf] != [os.path.basename(f) for f in gf]:
         problems.append(f"snapshot files differ: {len(rf)} against {len(gf)}")
         return problems
@@ -98,6 +100,11 @@ def compare(name, ref, got):
     left = glob.glob(got + "/parts/*.tmp")
     if left:
         problems.append(f"temporaries left: {left}")
+    # run.json: the resumed run ends where the uninterrupted one did, its last segment resumed.
+    sr, sg = run_summary.read(ref), run_summary.read(got)
+    if not run_summary.finished(sg) or not sg["segments"][-1]["resumed_from"] or sg["steps"] != sr["steps"]:
+        problems.append("run.json: status %s, last segment resumed from %r, steps %d against %d"
+                        % (sg["status"], sg["segments"][-1]["resumed_from"], sg["steps"], sr["steps"]))
     return problems
 
 
@@ -126,7 +133,7 @@ def main():
         if killed:
             p.send_signal(signal.SIGKILL)
         p.wait()
-        snaps_at_kill = len(glob.glob(got + "/parts/part_*.h5"))
+        snaps_at_kill = len(snapshots.paths(got, required=False))
         r = subprocess.run([args.talus, "run", got, "--resume", "--threads", args.threads, "--quiet"])
         problems = [] if r.returncode == 0 else [f"--resume exited with {r.returncode}"]
         problems += compare(name, ref, got)

@@ -45,8 +45,6 @@ while the plates' ratio, set by the flowing band beside them, stays sin(phi). Ex
 check fails.
 """
 import argparse
-import csv
-import glob
 import math
 import os
 import shutil
@@ -56,6 +54,8 @@ import tempfile
 
 import h5py
 import numpy as np
+
+from talus_tools import bodies, probes, snapshots
 
 L = 0.1
 H = 0.1
@@ -113,21 +113,16 @@ def make_case(dp, plates, rate, hourglass):
 """
 
 
-def read_csv(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
 def body_loads(run, name):
-    rows = [r for r in read_csv(os.path.join(run, "bodies.csv")) if r["name"] == name]
-    t = np.array([float(r["time"]) for r in rows])
-    return t, np.array([float(r["fx"]) for r in rows]), np.array([float(r["fy"]) for r in rows])
+    path = os.path.join(run, "bodies.csv")
+    b = bodies.body(bodies.read(path), name, path)
+    return b["time"], b["fx"], b["fy"]
 
 
 def wall_loads(run, probe):
-    rows = read_csv(os.path.join(run, "probes.csv"))
-    t = np.array([float(r["time"]) for r in rows])
-    return t, np.array([float(r[probe + ".fx"]) for r in rows]), np.array([float(r[probe + ".fy"]) for r in rows])
+    path = os.path.join(run, "probes.csv")
+    cols = probes.read(path)
+    return cols["time"], probes.column(cols, probe + ".fx", path), probes.column(cols, probe + ".fy", path)
 
 
 def window(t, x, lo, hi):
@@ -137,7 +132,7 @@ def window(t, x, lo, hi):
 
 def soil_state(run):
     """The last snapshot's soil over the middle half of the layer."""
-    p = sorted(glob.glob(os.path.join(run, "parts", "part_*.h5")))[-1]
+    p = snapshots.paths(run)[-1]
     with h5py.File(p, "r") as f:
         g = f["soil"]
         y = g["pos"][:, 1]

@@ -22,6 +22,8 @@ import time
 import h5py
 import numpy as np
 
+from talus_tools import snapshots
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
@@ -59,8 +61,8 @@ def sweep(talus, cases, out, extra=(), new_session=False):
 def same_results(ref, got):
     problems = []
     for name in ("a", "b", "c"):
-        ra = sorted(glob.glob(f"{ref}/{name}/parts/part_*.h5"))
-        ga = sorted(glob.glob(f"{got}/{name}/parts/part_*.h5"))
+        ra = snapshots.paths(f"{ref}/{name}", required=False)
+        ga = snapshots.paths(f"{got}/{name}", required=False)
         if [os.path.basename(f) for f in ra] != [os.path.basename(f) for f in ga] or not ra:
             problems.append(f"{name}: snapshots differ ({len(ra)} against {len(ga)})")
             continue

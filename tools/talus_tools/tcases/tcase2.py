@@ -2,8 +2,8 @@
 """T-Case 2 (cohesive slope, Bui et al. 2008): the figures of a Talus slope run next to the
 Bishop critical circle of `talus fos`.
 
-Reads OUTDIR/parts/part_NNNN.h5 (group /soil: pos, disp, eps_p, vel, mass, id), OUTDIR/run.log
-and OUTDIR/probes.csv (an <energy> probe, default "soil"), and the JSON of
+Reads OUTDIR/parts/part_NNNN.h5 (group /soil: pos, disp, eps_p, mass, id, stress),
+OUTDIR/run.json and OUTDIR/probes.csv (an <energy> probe, default "soil"), and the JSON of
 `talus fos CASE --json FOS.json`. Prints, SI units:
 
   settling      the largest displacement of any particle between the snapshot at --settle
@@ -20,49 +20,42 @@ and OUTDIR/probes.csv (an <energy> probe, default "soil"), and the JSON of
                 from the snapshots, interpolated) plus the peak kinetic energy of the settling
                 stage (released elastic energy of the K0 start)
   tension       particles at the apex of the cone (tension cut off: the mean stress within 1 % of
-                k_c / (3 alpha_phi) of run.log), per snapshot: where tension cracks open
-  health        particles removed (run.log), and whether any position is not finite
+                k_c / (3 alpha_phi) of run.json), per snapshot: where tension cracks open
+  health        particles removed (run.json), and whether any position is not finite
 
 With --png the figure has one row per --times snapshot: |disp| and eps_p on the current
 positions, with the Bishop circle and ground line at their initial place.
 
-  tools/tcase2_analysis.py out/tcase2 --fos out/tcase2/fos.json --png out/tcase2/tcase2.png
-  tools/tcase2_analysis.py out/tcase2_H5 --fos out/tcase2_H5/fos.json --json out/tcase2_H5/a.json
+  python3 -m talus_tools.tcases.tcase2 out/tcase2 --fos out/tcase2/fos.json --png out/tcase2/tcase2.png
+  python3 -m talus_tools.tcases.tcase2 out/tcase2_H5 --fos out/tcase2_H5/fos.json --json out/tcase2_H5/a.json
 
 As a module: analyse(outdir, fos_json, ...) returns the figures as a dict. Errors raise
 AnalysisError; the CLI prints one line and exits with status 1.
 """
 import argparse
-import csv
-import glob
 import json
 import math
 import os
-import re
 import sys
 
-import h5py
 import numpy as np
 
+from talus_tools import probes, run_summary, snapshots
+from talus_tools.errors import ReadError
 
-class AnalysisError(Exception):
+
+class AnalysisError(ReadError):
     pass
 
 
-def snapshots(outdir):
-    files = sorted(glob.glob(os.path.join(outdir, "parts", "part_*.h5")))
-    if not files:
-        raise AnalysisError("%s: no snapshots in parts/" % outdir)
+def read_snapshots(outdir):
+    """The /soil columns of every snapshot in order, positions and displacements in the plane."""
     out = []
-    for f in files:
-        with h5py.File(f, "r") as h:
-            if "soil" not in h:
-                raise AnalysisError("%s: no /soil group" % f)
-            g = h["soil"]
-            t = float(h.attrs["time"]) if "time" in h.attrs else float("nan")
-            out.append({"file": f, "time": t, "id": g["id"][:], "pos": g["pos"][:, :2],
-                        "disp": g["disp"][:, :2], "eps_p": g["eps_p"][:], "mass": g["mass"][:],
-                        "stress": g["stress"][:]})
+    for f in snapshots.paths(outdir):
+        s = snapshots.read_group(f, "soil", ("id", "pos", "disp", "eps_p", "mass", "stress"))
+        s["pos"], s["disp"] = s["pos"][:, :2], s["disp"][:, :2]
+        s["file"] = f
+        out.append(s)
     return out
 
 
@@ -92,36 +85,22 @@ def inside_polygon(pts, poly):
 
 def read_energy(outdir, probe):
     path = os.path.join(outdir, "probes.csv")
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    head = rows[0]
-    if probe + ".ke" not in head:
+    cols = probes.read(path)
+    if probe + ".ke" not in cols:
         raise AnalysisError("%s: no column %s.ke (an <energy name=\"%s\"> probe)" % (path, probe, probe))
-    kt, kk = head.index("time"), head.index(probe + ".ke")
-    t = np.array([float(r[kt]) for r in rows[1:]])
-    ke = np.array([float(r[kk]) for r in rows[1:]])
-    return t, ke
+    return cols["time"], cols[probe + ".ke"]
 
 
 def analyse(outdir, fos_json, settle=1.0, moved=0.1, energy_probe="soil"):
     with open(fos_json) as f:
         fos = json.load(f)
-    snaps = [by_id(s) for s in snapshots(outdir)]
+    snaps = [by_id(s) for s in read_snapshots(outdir)]
     res = {"outdir": outdir, "bishop_fos": fos["fos"], "circle": fos["circle"]}
     # Health.
-    removed = None
-    with open(os.path.join(outdir, "run.log")) as f:
-        for line in f:
-            m = re.match(r"particles removed \(left the domain\) = (\d+)", line)
-            if m:
-                removed = int(m.group(1))
-    res["particles_removed"] = removed
-    cone = None
-    with open(os.path.join(outdir, "run.log")) as f:
-        for line in f:
-            m = re.search(r"alpha_phi = ([0-9.eE+-]+), k_c = ([0-9.eE+-]+) Pa", line)
-            if m and cone is None:
-                cone = (float(m.group(1)), float(m.group(2)))
+    summary = run_summary.read(outdir)
+    res["particles_removed"] = summary["particles"]["removed"]
+    soil = run_summary.module(summary, "soil/drucker-prager")
+    cone = (soil["config"]["alpha_phi"], soil["config"]["k_c_Pa"]) if soil else None
     if cone and cone[0] > 0:
         apex_mean = cone[1] / (3 * cone[0])  # tension positive: the largest mean stress
         res["apex_mean_stress"] = apex_mean
@@ -238,8 +217,8 @@ def main():
         if args.png:
             plot(res, snaps, fos, [float(t) for t in args.times.split(",")], args.png)
             print("wrote %s" % args.png)
-    except (AnalysisError, OSError, KeyError, ValueError) as e:
-        sys.exit("tcase2_analysis.py: error: %s" % e)
+    except (ReadError, OSError, KeyError, ValueError) as e:
+        sys.exit("tcase2: error: %s" % e)
 
 
 if __name__ == "__main__":

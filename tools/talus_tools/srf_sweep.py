@@ -24,14 +24,13 @@ list is run. Writes OUTDIR/sweep.csv (one row per F), OUTDIR/sweep.json (bracket
 runs) and OUTDIR/sweep.png (crest displacement growth against time for each F, and the
 displacement at the end against F: the sweep curve).
 
-  tools/srf_sweep.py xml_cases/tcase2_cohesive_slope.xml --bisect 0.7 1.2 --outdir out/srf10
-  tools/srf_sweep.py xml_cases/tcase2_cohesive_slope_H5.xml --srf 1.2,1.3,1.4 --outdir out/srf5
-  tools/srf_sweep.py xml_cases/tcase2_cohesive_slope_H5.xml --replot --outdir out/srf5
+  python3 -m talus_tools.srf_sweep xml_cases/tcase2_cohesive_slope.xml --bisect 0.7 1.2 --outdir out/srf10
+  python3 -m talus_tools.srf_sweep xml_cases/tcase2_cohesive_slope_H5.xml --srf 1.2,1.3,1.4 --outdir out/srf5
+  python3 -m talus_tools.srf_sweep xml_cases/tcase2_cohesive_slope_H5.xml --replot --outdir out/srf5
 
 Errors print one line and exit with status 1.
 """
 import argparse
-import csv
 import glob
 import json
 import math
@@ -40,25 +39,14 @@ import re
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from case_xml import CaseXmlError, set_attr  # noqa: E402
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_TALUS = os.path.join(ROOT, "build", "release", "talus")
+from talus_tools import probes, run_summary
+from talus_tools.case_xml import CaseXmlError, set_attr
+from talus_tools.errors import ReadError
+from talus_tools.paths import DEFAULT_TALUS
 
 
 class SweepError(Exception):
     pass
-
-
-def read_probes(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) < 2:
-        raise SweepError("%s: no probe rows" % path)
-    head = rows[0]
-    cols = {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(head)}
-    return cols
 
 
 def crest_growth(cols, probe, t0):
@@ -116,19 +104,14 @@ def run_one(args, xml, srf):
 
 
 def evaluate(args, out, srf):
-    """Judges the finished run in `out` (its probes.csv and run.log)."""
-    cols = read_probes(os.path.join(out, "probes.csv"))
+    """Judges the finished run in `out` (its probes.csv and run.json)."""
+    cols = probes.read(os.path.join(out, "probes.csv"))
     ts, us = crest_growth(cols, args.probe, args.t0)
     res = judge(ts, us, args.t0, args.window, args.last, args.v_fail)
-    wall = float("nan")
-    with open(os.path.join(out, "run.log")) as f:
-        for line in f:
-            m = re.match(r"wall time = ([0-9.eE+-]+) s", line)
-            if m:
-                wall = float(m.group(1))
+    wall = run_summary.read(out)["wall_s"] if os.path.isfile(run_summary.path_of(out)) else float("nan")
     ke = cols.get(args.energy + ".ke")
     res.update({"srf": srf, "dir": out, "wall_s": wall, "t": ts, "u": us,
-                "ke_end": ke[-1] if ke else float("nan")})
+                "ke_end": float(ke[-1]) if ke is not None else float("nan")})
     print("SRF %.4f: crest growth %.4f m by t = %.2f s, mean crest speed over the last %.2f s %.2e m/s"
           " -> %s  [%.1f s wall]" % (srf, res["u_end"], args.t0 + args.window, args.last, res["end_speed"],
                                      "FAILED" if res["failed"] else "stands", wall),
@@ -242,8 +225,8 @@ def main():
         else:
             print("SPH FoS = %.4f +- %.4f (largest standing SRF %.4f, smallest failed %.4f)"
                   % (fos, 0.5 * (hi - lo), lo, hi))
-    except (SweepError, CaseXmlError, OSError, ValueError) as e:
-        sys.exit("srf_sweep.py: error: %s" % e)
+    except (SweepError, ReadError, CaseXmlError, OSError, ValueError) as e:
+        sys.exit("srf_sweep: error: %s" % e)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """T-Case 1 (granular column collapse, Bui et al. 2008): compare a Talus run with the experiment.
 
-Reads OUTDIR/run.log (dp) and the snapshots OUTDIR/parts/part_NNNN.h5 (group /soil), by default
+Reads OUTDIR/run.json (dp) and the snapshots OUTDIR/parts/part_NNNN.h5 (group /soil), by default
 the last one, and the experiment's final free surface and failure line (reference/).
 Prints, with units:
 
@@ -32,30 +32,30 @@ Prints, with units:
   history          (--history) run-out, tip, wall height, RMS, area, failure line and kinetic
                    energy of every snapshot, to see when the failure line forms and how it moves
 
-  tools/tcase1_analysis.py out/tcase1_E084
-  tools/tcase1_analysis.py out/tcase1_E084 --json out/tcase1_E084/tcase1.json --png out/tcase1_E084/tcase1.png
-  tools/tcase1_analysis.py out/tcase1_E084 --snapshot 10
-  tools/tcase1_analysis.py out/tcase1_E084 --history --history-png out/tcase1_E084/history.png
+  python3 -m talus_tools.tcases.tcase1 out/tcase1_E084
+  python3 -m talus_tools.tcases.tcase1 out/tcase1_E084 --json out/tcase1_E084/tcase1.json --png out/tcase1_E084/tcase1.png
+  python3 -m talus_tools.tcases.tcase1 out/tcase1_E084 --snapshot 10
+  python3 -m talus_tools.tcases.tcase1 out/tcase1_E084 --history --history-png out/tcase1_E084/history.png
 
 As a module: analyse(outdir) returns the figures as a dict (the JSON written by --json) and
 plot(outdir, result, png) draws the figure. Errors raise AnalysisError; the CLI prints them as
 one line and exits with status 1.
 """
 import argparse
-import glob
 import json
 import math
 import os
-import re
 import sys
 
 import h5py
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REF_DIR = os.path.normpath(os.path.join(HERE, "..", "reference"))
-DEFAULT_SURFACE_REF = os.path.join(REF_DIR, "bui2008_collapse_surface.csv")
-DEFAULT_FAILURE_REF = os.path.join(REF_DIR, "bui2008_collapse_failure_line.csv")
+from talus_tools import run_summary, snapshots
+from talus_tools.errors import ReadError
+from talus_tools.paths import REFERENCE
+
+DEFAULT_SURFACE_REF = os.path.join(REFERENCE, "bui2008_collapse_surface.csv")
+DEFAULT_FAILURE_REF = os.path.join(REFERENCE, "bui2008_collapse_failure_line.csv")
 
 # Experiment (Bui et al. 2008) and the definitions above. SI units.
 COLUMN_LENGTH = 0.2          # m, initial column, against the wall at x = 0
@@ -71,7 +71,7 @@ STILL_FROM = 1.0             # s, start of the "deposit stays still" check
 TIME_TOL = 1e-6              # s, when matching a snapshot time
 
 
-class AnalysisError(Exception):
+class AnalysisError(ReadError):
     """A problem with the input (missing directory, snapshot, group or dataset)."""
 
 
@@ -79,53 +79,20 @@ class AnalysisError(Exception):
 # Input
 
 def read_dp(outdir):
-    """dp [m] from run.log ("dp = ... m"), else from the case.h5 root attribute."""
-    log = os.path.join(outdir, "run.log")
-    if os.path.isfile(log):
-        with open(log) as f:
-            for line in f:
-                m = re.match(r"dp = ([0-9.eE+-]+) m", line)
-                if m:
-                    return float(m.group(1))
+    """dp [m] from run.json, else from the case.h5 root attribute (a run that has not ended)."""
+    if os.path.isfile(run_summary.path_of(outdir)):
+        return float(run_summary.read(outdir)["case"]["dp"])
     case = os.path.join(outdir, "case.h5")
     if os.path.isfile(case):
         with h5py.File(case, "r") as f:
             if "dp" in f.attrs:
                 return float(f.attrs["dp"])
-    raise AnalysisError(f"{outdir}: no 'dp = ... m' line in run.log and no case.h5 with a dp attribute")
-
-
-def list_snapshots(outdir):
-    """[(number, path)] of OUTDIR/parts/part_NNNN.h5, in number order."""
-    if not os.path.isdir(outdir):
-        raise AnalysisError(f"{outdir}: no such directory")
-    snaps = []
-    for path in glob.glob(os.path.join(outdir, "parts", "part_*.h5")):
-        m = re.fullmatch(r"part_([0-9]+)\.h5", os.path.basename(path))
-        if m:
-            snaps.append((int(m.group(1)), path))
-    if not snaps:
-        raise AnalysisError(f"{outdir}: no snapshots (parts/part_NNNN.h5)")
-    return sorted(snaps)
+    raise AnalysisError(f"{outdir}: no run.json and no case.h5 with a dp attribute")
 
 
 def read_soil(path, columns=("pos", "vel", "disp", "eps_p", "mass", "id")):
     """The /soil columns of one snapshot, plus its time [s] and step."""
-    try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        raise AnalysisError(f"{path}: cannot open as HDF5 ({e})") from None
-    with f:
-        if "soil" not in f:
-            raise AnalysisError(f"{path}: no /soil group (groups: {', '.join(f.keys()) or 'none'})")
-        g = f["soil"]
-        missing = [c for c in columns if c not in g]
-        if missing:
-            raise AnalysisError(f"{path}: /soil has no dataset {', '.join(missing)}")
-        out = {c: g[c][()] for c in columns}
-        out["time"] = float(f.attrs.get("time", math.nan))
-        out["step"] = int(f.attrs.get("step", -1))
-    return out
+    return snapshots.read_group(path, "soil", columns)
 
 
 def read_reference(path):
@@ -270,7 +237,7 @@ def max_displacement_between(a, b):
 def analyse(outdir, snapshot=None, surface_ref=DEFAULT_SURFACE_REF, failure_ref=DEFAULT_FAILURE_REF,
             still_from=STILL_FROM):
     """All the figures of the module docstring for one snapshot (default: the last) of OUTDIR."""
-    snaps = list_snapshots(outdir)
+    snaps = snapshots.numbered(outdir)
     numbers = [n for n, _ in snaps]
     if snapshot is None:
         pick = len(snaps) - 1
@@ -416,7 +383,7 @@ def history(outdir, surface_ref=DEFAULT_SURFACE_REF):
     snapshot, ke_J_per_m, runout_m, tip_m, wall_height_m, surface_rms_m, area_m2,
     failure_angle_deg and failure_floor_x_m (None where no line can be fitted). It shows when
     the failure line forms and how it changes while the deposit settles."""
-    snaps = list_snapshots(outdir)
+    snaps = snapshots.numbered(outdir)
     dp = read_dp(outdir)
     surf_ref = read_reference(surface_ref)
     rows = []
@@ -487,7 +454,7 @@ def plot(outdir, r, png, failure_ref=DEFAULT_FAILURE_REF):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    snaps = dict(list_snapshots(outdir))
+    snaps = dict(snapshots.numbered(outdir))
     s = read_soil(snaps[r["snapshot"]])
     x, y = s["pos"][:, 0], s["pos"][:, 1]
     dmag = np.linalg.norm(s["disp"], axis=1)
@@ -541,7 +508,7 @@ def plot(outdir, r, png, failure_ref=DEFAULT_FAILURE_REF):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("outdir", help="output directory of `talus run` (run.log, parts/)")
+    ap.add_argument("outdir", help="output directory of `talus run` (run.json, parts/)")
     ap.add_argument("--snapshot", type=int, help="snapshot number NNNN to analyse (default: the last)")
     ap.add_argument("--json", metavar="FILE", help="write the figures as JSON")
     ap.add_argument("--png", metavar="FILE", help="write the figure")
@@ -568,11 +535,11 @@ def main(argv=None):
                 f.write("\n")
         if args.png:
             plot(args.outdir, r, args.png, args.failure_ref)
-    except AnalysisError as e:
-        print(f"tcase1_analysis: error: {e}", file=sys.stderr)
+    except ReadError as e:
+        print(f"tcase1: error: {e}", file=sys.stderr)
         return 1
     except OSError as e:
-        print(f"tcase1_analysis: error: {e}", file=sys.stderr)
+        print(f"tcase1: error: {e}", file=sys.stderr)
         return 1
     return 0
 

@@ -2,7 +2,7 @@
 of committed cases this way). Elements inside comments do not count, so a case whose comment
 quotes `cone="..."` or `<soil>` is edited where it should be. Python standard library only.
 
-  import case_xml
+  from talus_tools import case_xml
   text = case_xml.set_attr(text, "constants", "dp", "0.125")
   cone = case_xml.get_attr(text, "soil", "cone")        # None if the attribute is not set
 """

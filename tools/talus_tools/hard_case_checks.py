@@ -1,17 +1,17 @@
 #!/usr/bin/env python3
-"""The checks of the hard-case suite (issue "Reliable", item 6) on one finished run directory:
+"""The checks of the hard-case suite on one finished run directory:
 no NaN, no lost particle, bounded total energy, no interpenetration beyond 5 % of dp.
 
-Reads OUTDIR/case.h5, OUTDIR/parts/part_NNNN.h5 (every snapshot) and OUTDIR/run.log.
+Reads OUTDIR/case.h5, OUTDIR/parts/part_NNNN.h5 (every snapshot) and OUTDIR/run.json.
 Figures, SI units, 2D per metre of depth:
 
-  finished      run.log ends with "finished:" (the run reached tmax)
+  finished      run.json's status is "finished" (the run reached tmax)
   finite        every position, velocity and stress of every snapshot is finite
-  removed       particles that left the domain (run.log); the check wants 0
+  removed       particles that left the domain (run.json); the check wants 0
   energy        E(t) = sum over continuum and rock particles of m (|v|^2 / 2 - g . x) plus the
                 elastic energy of the soil, sum V [(1 + nu) s:s - nu (tr s)^2] / (2 E) (the
                 complementary energy of linear elasticity; one soil material only), plus the fluid's work of compression
-                under the Tait law of run.log (the first fluid material's; rocks store none). The
+                under the Tait law of run.json (module fluid/wcsph; rocks store none). The
                 losses (plasticity, viscosity, contact damping) can only take energy out, so
                 E(t) - E(0) must stay below 1 % of the energy in play: the largest drop of the
                 gravity potential over the run, plus E_el(0), plus the kinetic energy at t = 0,
@@ -21,10 +21,10 @@ Figures, SI units, 2D per metre of depth:
                 distance to the body's exact shape (box, disc, polygon) at its snapshot
                 position and angle, over every rock and snapshot; negative when every centre
                 stayed outside (then it is the closest approach); the check wants it under 5 % dp
-  rock contact  the deepest mean overlap of any DEM contact over the run (run.log "DEM
-                contacts: deepest mean overlap"); the check wants it under 5 % dp
+  rock contact  the deepest mean overlap of any DEM contact over the run (run.json, module
+                rigid/bodies, dem_deepest_mean_overlap_m); the check wants it under 5 % dp
 
-  tools/hard_case_checks.py OUTDIR [--groups rock,...] [--json FILE]
+  python3 -m talus_tools.hard_case_checks OUTDIR [--groups rock,...] [--json FILE]
 
 --groups: the snapshot groups whose energy counts (default all), e.g. rock for a DEM case
 whose idle water tank (a case needs a continuum) would otherwise add its sloshing.
@@ -33,16 +33,17 @@ Exit status 0 when every check passes, 1 when one fails or the run cannot be rea
 module: analyse(outdir) returns the figures; checks(figures) the list of (name, ok, text).
 """
 import argparse
-import glob
 import json
 import math
 import os
-import re
 import sys
 import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
+
+from talus_tools import run_summary, snapshots
+from talus_tools.errors import ReadError
 
 TOL_ENERGY = 0.01       # share of the energy in play that E(t) may rise above E(0)
 TOL_PENETRATION = 0.05  # share of dp
@@ -126,30 +127,26 @@ def _bounding_radius(body):
     return float(np.max(np.linalg.norm(data.reshape(-1, 2) - com0, axis=1)))
 
 
-def read_log(outdir):
-    path = os.path.join(outdir, "run.log")
-    if not os.path.exists(path):
-        raise CheckError("%s: missing (the run did not start)" % path)
-    text = open(path).read()
-    removed = re.findall(r"particles removed \(left the domain\) = (\d+)", text)
-    depth = re.findall(r"DEM contacts: deepest mean overlap (\S+) m", text)
-    wall = re.findall(r"wall time = (\S+) s", text)
-    tait = re.findall(r"rho0 = (\S+) kg/m\^3, gamma = (\S+)\n.*B = (\S+) Pa", text)
-    return {"tait": [tuple(float(v) for v in t) for t in tait], "finished": "\nfinished: " in text, "removed": int(removed[-1]) if removed else None,
-            "dem_depth": float(depth[-1]) if depth else None, "wall_s": float(wall[-1]) if wall else None}
+def read_summary(outdir):
+    """What the checks take from run.json: the Tait law (rho0, gamma, B) of the fluid if any,
+    whether the run finished, the particles removed, the deepest DEM overlap, the wall time."""
+    s = run_summary.read(outdir)
+    fluid, rigid = run_summary.module(s, "fluid/wcsph"), run_summary.module(s, "rigid/bodies")
+    tait = [(fluid["config"]["rho0_kg_m3"], fluid["config"]["gamma"], fluid["config"]["B_Pa"])] if fluid else []
+    return {"tait": tait, "finished": run_summary.finished(s), "removed": s["particles"]["removed"],
+            "dem_depth": rigid["summary"].get("dem_deepest_mean_overlap_m") if rigid else None,
+            "wall_s": s["wall_s"]}
 
 
 def analyse(outdir, groups=None):
     """The figures of run directory outdir; groups: the snapshot groups (fluid, soil, rock)
     whose energy is summed, all when None."""
     case = read_case(outdir)
-    log = read_log(outdir)
+    log = read_summary(outdir)
     dim, g, dp = case["dim"], case["g"], case["dp"]
     if dim != 2 and case["bodies"]:
         raise CheckError("%s: the rock checks are 2D only" % outdir)
-    files = sorted(glob.glob(os.path.join(outdir, "parts", "part_*.h5")))
-    if not files:
-        raise CheckError("%s/parts: no snapshots" % outdir)
+    files = snapshots.paths(outdir)
     times, ke, pe, el = [], [], [], []
     finite = True
     depth = -math.inf  # deepest continuum centre inside a rock; negative: the closest one outside
@@ -249,7 +246,7 @@ def main():
     a = ap.parse_args()
     try:
         r = analyse(a.outdir, [g for g in a.groups.split(",") if g] or None)
-    except (CheckError, OSError, KeyError) as e:
+    except (CheckError, ReadError, OSError, KeyError) as e:
         print("hard_case_checks: %s" % e, file=sys.stderr)
         sys.exit(1)
     ok = True

@@ -2,9 +2,9 @@
 """T-Case 1 convergence and cost: the granular column collapse (Bui et al. 2008) at several dp.
 
 For each dp the case XML is copied with its <constants dp="..."> replaced, generated with
-`talus gencase`, run with `talus run --quiet` and analysed with tools/tcase1_analysis.py
+`talus gencase`, run with `talus run --quiet` and analysed with talus_tools.tcases.tcase1
 (which writes analysis.json and tcase1.png beside the run). Prints one Markdown row per
-resolution: particles, steps, wall time and particle-steps/s from run.log, run-out and its
+resolution: particles, steps, wall time and particle-steps/s from run.json, run-out and its
 error against the experiment's 0.43 m, height at the wall, RMS distance to the experimental
 surface and the failure-line angle (the experiment gives 34.8 deg with the same fit). Writes a
 figure of run-out error and surface RMS against wall time (log x).
@@ -17,40 +17,41 @@ and the constant friction without hourglass control (the benchmarks' soil case)
 Cost with 2 threads and E = 0.84 MPa (CFL 0.4), 1 s: dp = 4 mm about 7 s, 2 mm about 45 s,
 1 mm about 8x the 2 mm run.
 
-  bench/tcase1.py                                   (dp = 4, 2, 1 mm; results in a temp dir)
-  bench/tcase1.py --dps 0.004,0.002 --outdir out/tcase1_bench
-  bench/tcase1.py --tmax 2 --dps 0.002              (adds the deposit-stays-still check)
-  bench/tcase1.py --cfl 0.1 --dps 0.002             (another time step; docs/validation.md)
+  python3 -m talus_tools.tcases.tcase1_bench                        (dp = 4, 2, 1 mm; results in a temp dir)
+  python3 -m talus_tools.tcases.tcase1_bench --dps 0.004,0.002 --outdir out/tcase1_bench
+  python3 -m talus_tools.tcases.tcase1_bench --tmax 2 --dps 0.002   (adds the deposit-stays-still check)
+  python3 -m talus_tools.tcases.tcase1_bench --cfl 0.1 --dps 0.002  (another time step; docs/validation.md)
 """
 import argparse
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import set_attr  # noqa: E402
-ANALYSIS = os.path.join(ROOT, "tools", "tcase1_analysis.py")
-DEFAULT_CASE = os.path.join(ROOT, "xml_cases", "tcase1_granular_collapse_E084.xml")
+from talus_tools import run_summary
+from talus_tools.case_xml import set_attr
+from talus_tools.paths import DEFAULT_TALUS, REPO, XML_CASES
+
+DEFAULT_CASE = os.path.join(XML_CASES, "tcase1_granular_collapse_E084.xml")
 REF_RUNOUT = 0.43  # m
+PROG = "talus_tools.tcases.tcase1_bench"
 
 
-def parse_log(path):
-    """Figures of a finished run from its run.log."""
-    text = open(path).read()
-    def num(pattern, cast=float):
-        m = re.search(pattern, text, re.M)
-        return cast(m.group(1)) if m else None
+def run_figures(out):
+    """Figures of a run from its run.json ({} before it has one): steps and wall time only
+    where it finished."""
+    if not os.path.isfile(run_summary.path_of(out)):
+        return {}
+    s = run_summary.read(out)
+    done = run_summary.finished(s)
     return {
-        "particles": num(r"^particles = ([0-9]+)", int),
-        "soil": num(r"^particles = [0-9]+ \(continuum ([0-9]+)", int),
-        "steps": num(r"^finished: .*steps = ([0-9]+)", int),
-        "wall": num(r"^wall time = ([0-9.eE+-]+) s"),
-        "pss": num(r"particle-steps/s = ([0-9.eE+-]+)"),
-        "failed": num(r"^FAILED: (.*)$", str),
+        "particles": s["particles"]["total"],
+        "soil": s["particles"]["continuum"],
+        "steps": s["steps"] if done else None,
+        "wall": s["wall_s"] if done else None,
+        "pss": s["particle_steps_per_s"] if done else None,
+        "failed": None if done else s["error"],
     }
 
 
@@ -65,13 +66,13 @@ def run_one(args, xml, dp):
         return {"dp": dp, "dir": out, "error": f"gencase failed: {(g.stderr or g.stdout).strip().splitlines()[-1:]}"}
     r = subprocess.run([args.talus, "run", out, "--threads", str(args.threads), "--tmax", str(args.tmax), "--quiet"],
                        capture_output=True, text=True)
-    log = parse_log(os.path.join(out, "run.log")) if os.path.isfile(os.path.join(out, "run.log")) else {}
+    log = run_figures(out)
     row = {"dp": dp, "dir": out, "log": log}
     if r.returncode != 0:
         last = (r.stderr or r.stdout).strip().splitlines()
         row["error"] = f"run failed (exit {r.returncode}): {last[-1] if last else log.get('failed')}"
     js = os.path.join(out, "analysis.json")
-    a = subprocess.run([sys.executable, ANALYSIS, out, "--json", js, "--png", os.path.join(out, "tcase1.png")],
+    a = subprocess.run([sys.executable, "-m", "talus_tools.tcases.tcase1", out, "--json", js, "--png", os.path.join(out, "tcase1.png")],
                        capture_output=True, text=True)
     if a.returncode == 0:
         with open(js) as f:
@@ -118,7 +119,7 @@ def figure(rows, png):
     pts = [(r["log"]["wall"], abs(r["an"]["runout_error_m"]) * 1000, r["an"]["surface_rms_m"] * 1000,
             float(r["dp"])) for r in rows if r.get("an") and r.get("log", {}).get("wall")]
     if not pts:
-        print("bench/tcase1.py: no finished run to plot", file=sys.stderr)
+        print(f"{PROG}: no finished run to plot", file=sys.stderr)
         return False
     pts.sort()
     w, e, s, dps = (list(c) for c in zip(*pts))
@@ -146,23 +147,23 @@ def main():
     ap.add_argument("--tmax", type=float, default=1.0, help="simulated time [s] (default 1)")
     ap.add_argument("--cfl", help="CFL number instead of the case's (<constants cfl>)")
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
+    ap.add_argument("--talus", default=DEFAULT_TALUS)
     ap.add_argument("--outdir", help="where the runs go (default: a new temp directory)")
     ap.add_argument("--png", help="error-against-cost figure (default OUTDIR/tcase1_error_vs_cost.png)")
     args = ap.parse_args()
 
     if not os.access(args.talus, os.X_OK):
-        sys.exit(f"bench/tcase1.py: error: {args.talus}: no talus binary (build it, or pass --talus)")
+        sys.exit(f"{PROG}: error: {args.talus}: no talus binary (build it, or pass --talus)")
     try:
         xml = open(args.case).read()
     except OSError as e:
-        sys.exit(f"bench/tcase1.py: error: {e}")
+        sys.exit(f"{PROG}: error: {e}")
     if args.cfl is not None:
         try:
             if not float(args.cfl) > 0:
                 raise ValueError
         except ValueError:
-            sys.exit(f"bench/tcase1.py: error: --cfl: {args.cfl!r} is not a positive number")
+            sys.exit(f"{PROG}: error: --cfl: {args.cfl!r} is not a positive number")
         xml = set_attr(xml, "constants", "cfl", args.cfl)
     dps = [d.strip() for d in args.dps.split(",") if d.strip()]
     for d in dps:
@@ -170,7 +171,7 @@ def main():
             if float(d) <= 0:
                 raise ValueError
         except ValueError:
-            sys.exit(f"bench/tcase1.py: error: --dps: {d!r} is not a positive number")
+            sys.exit(f"{PROG}: error: --dps: {d!r} is not a positive number")
     args.outdir = args.outdir or tempfile.mkdtemp(prefix="talus_tcase1_")
     os.makedirs(args.outdir, exist_ok=True)
     png = args.png or os.path.join(args.outdir, "tcase1_error_vs_cost.png")
@@ -185,7 +186,7 @@ def main():
         print(f"  {'ERROR: ' + row['error'] if 'error' in row else 'done'}"
               + (f", wall {lg['wall']:.1f} s" if lg.get("wall") else ""), file=sys.stderr, flush=True)
 
-    print(f"T-Case 1, {os.path.relpath(args.case, ROOT)}{', CFL ' + args.cfl if args.cfl else ''}, "
+    print(f"T-Case 1, {os.path.relpath(args.case, REPO)}{', CFL ' + args.cfl if args.cfl else ''}, "
           f"tmax = {args.tmax:g} s, {args.threads} thread(s). "
           f"Experiment: run-out 0.43 m, wall height 0.099 m, failure line 34.8 deg (same fit). "
           f"particle-steps/s counts all particles, walls included.\n")

@@ -2,10 +2,10 @@
 """T-Case 2's stable slope with strain softening (xml_cases/tcase2_cohesive_slope_H5_softening.xml):
 its SPH factor of safety must lie between Bishop's with the residual and with the peak strength.
 
-  tcase2_softening_check.py TALUS_EXE [--keep DIR]
+  python3 -m talus_tools.tcases.tcase2_softening_check TALUS_EXE [--keep DIR]
 
 Bishop (`talus fos`) on the case as written gives the peak FoS (c, phi); the same with c = c_res
-and phi = phi_res gives the residual one. The SPH FoS comes from tools/srf_sweep.py's bisection
+and phi = phi_res gives the residual one. The SPH FoS comes from talus_tools.srf_sweep's bisection
 (settling to 1 s, the reduction ramped over 1 s, failed when the crest still moves faster than
 1 cm/s over 4 to 5 s) from 0.9 x the residual FoS, which must stand, to 1.1 x the peak FoS,
 which must fail, down to a bracket narrower than 0.02. The check: the whole bracket lies
@@ -20,12 +20,10 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import get_attr, set_attr  # noqa: E402
+from talus_tools.case_xml import get_attr, set_attr
+from talus_tools.paths import XML_CASES
 
-CASE = os.path.join(ROOT, "xml_cases", "tcase2_cohesive_slope_H5_softening.xml")
+CASE = os.path.join(XML_CASES, "tcase2_cohesive_slope_H5_softening.xml")
 
 
 def bishop(talus, xml, out):
@@ -52,7 +50,7 @@ def main():
     f_res = bishop(args.talus, res_xml, os.path.join(work, "residual"))
     print("Bishop FoS: peak %.4f, residual %.4f" % (f_peak, f_res))
     sweep = os.path.join(work, "sweep")
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "srf_sweep.py"), CASE, "--talus", args.talus,
+    r = subprocess.run([sys.executable, "-m", "talus_tools.srf_sweep", CASE, "--talus", args.talus,
                         "--bisect", "%.4f" % (0.9 * f_res), "%.4f" % (1.1 * f_peak), "--outdir", sweep])
     if r.returncode != 0:
         print("tcase2_softening: FAIL (the sweep did not finish, see %s)" % sweep)

@@ -2,15 +2,15 @@
 """T-Case 2 factor of safety: Bishop (talus fos) against SPH strength reduction, with its cost.
 
 For each slope (10 m: xml_cases/tcase2_cohesive_slope.xml, 5 m: ..._H5.xml) and each dp, runs
-`talus fos` on the case at that dp and tools/srf_sweep.py --bisect between 0.85 and 1.15 times
+`talus fos` on the case at that dp and talus_tools.srf_sweep --bisect between 0.85 and 1.15 times
 the Bishop value (settling to 1 s, reduction ramped over 1 s, failed when the crest moves
 faster than 1 cm/s over 4 s to 5 s; docs/validation.md). Prints one Markdown row per run:
 Bishop FoS, SPH FoS and its bracket, the error, the number of runs and their total wall time.
 
-  bench/tcase2_fos.py                                  (dp = 0.25 m, both slopes; ~3 min)
-  bench/tcase2_fos.py --dps 0.25,0.125 --slopes 10     (the finer run costs ~8x per SRF)
-  bench/tcase2_fos.py --cone plane-strain              (the seed paper's Eq. 8 cone)
-  bench/tcase2_fos.py --set hourglass=0.2              (any attribute of <soil>, repeatable)
+  python3 -m talus_tools.tcases.tcase2_fos                               (dp = 0.25 m, both slopes; ~3 min)
+  python3 -m talus_tools.tcases.tcase2_fos --dps 0.25,0.125 --slopes 10  (the finer run costs ~8x per SRF)
+  python3 -m talus_tools.tcases.tcase2_fos --cone plane-strain           (the seed paper's Eq. 8 cone)
+  python3 -m talus_tools.tcases.tcase2_fos --set hourglass=0.2           (any attribute of <soil>, repeatable)
 """
 import argparse
 import json
@@ -19,10 +19,9 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-from case_xml import get_attr, set_attr  # noqa: E402
-SWEEP = os.path.join(ROOT, "tools", "srf_sweep.py")
+from talus_tools.case_xml import get_attr, set_attr
+from talus_tools.paths import DEFAULT_TALUS, XML_CASES
+
 CASES = {"10": "tcase2_cohesive_slope.xml", "5": "tcase2_cohesive_slope_H5.xml"}
 
 
@@ -35,14 +34,14 @@ def main():
                     help="an attribute of <soil> (repeatable)")
     ap.add_argument("--tol", type=float, default=0.02)
     ap.add_argument("--outdir")
-    ap.add_argument("--talus", default=os.path.join(ROOT, "build", "release", "talus"))
+    ap.add_argument("--talus", default=DEFAULT_TALUS)
     args = ap.parse_args()
     out = args.outdir or tempfile.mkdtemp(prefix="talus_tcase2_fos_")
     print("| H (m) | dp (m) | cone | Bishop FoS | SPH FoS | bracket | error | runs | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for h in args.slopes.split(","):
         for dp in args.dps.split(","):
-            xml = open(os.path.join(ROOT, "xml_cases", CASES[h])).read()
+            xml = open(os.path.join(XML_CASES, CASES[h])).read()
             xml = set_attr(xml, "constants", "dp", dp)
             if args.cone:
                 xml = set_attr(xml, "soil", "cone", args.cone)
@@ -56,7 +55,7 @@ def main():
             js = os.path.join(d, "fos.json")
             subprocess.run([args.talus, "fos", case, "--json", js], check=True, stdout=subprocess.DEVNULL)
             fb = json.load(open(js))["fos"]
-            r = subprocess.run([sys.executable, SWEEP, case, "--bisect", "%.4f" % (0.85 * fb), "%.4f" % (1.15 * fb),
+            r = subprocess.run([sys.executable, "-m", "talus_tools.srf_sweep", case, "--bisect", "%.4f" % (0.85 * fb), "%.4f" % (1.15 * fb),
                                 "--tol", str(args.tol), "--ramp", "1", "--window", "4", "--outdir", d,
                                 "--talus", args.talus], capture_output=True, text=True)
             if r.returncode != 0:

@@ -2,7 +2,7 @@
 """T-Case 2 validation (cohesive slope issue): the 10 m and 5 m, 45 deg cohesive slopes of
 xml_cases/ at their own resolution (dp = 0.25 m), against `talus fos` (Bishop).
 
-  tcase2_check.py TALUS_EXE [--keep DIR]
+  python3 -m talus_tools.tcases.tcase2_check TALUS_EXE [--keep DIR]
 
 Checks, each with its tolerance:
   1. stable twin (H = 5 m, full strength): the largest particle displacement between the end
@@ -15,7 +15,7 @@ Checks, each with its tolerance:
      slide stops at about 5.1 s (KE/peak 1.1 % at 5 s, 5e-5 at 5.5 s), later than the 5 s this
      check allowed before the control.
   3. SPH factor of safety within 10 % of Bishop (the issue's figure), as a bracket: with the
-     sweep protocol of tools/srf_sweep.py (settling to 1 s, the reduction ramped over 1 s,
+     sweep protocol of talus_tools.srf_sweep (settling to 1 s, the reduction ramped over 1 s,
      failed when the crest still moves faster than 1 cm/s over 4 s to 5 s), SRF = 0.9 FoS_Bishop
      stands and SRF = 1.1 FoS_Bishop fails, for both slopes. The sweep's response is monotonic
      in SRF (docs/validation.md), so the SPH FoS lies in [0.9, 1.1] FoS_Bishop.
@@ -29,11 +29,9 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import srf_sweep  # noqa: E402
-import tcase2_analysis  # noqa: E402
+from talus_tools import srf_sweep
+from talus_tools.paths import XML_CASES
+from talus_tools.tcases import tcase2
 
 TOL_FOS = 0.10       # SPH FoS within 10 % of Bishop
 TOL_STAND = 0.02     # m, displacement after settling of the stable twin over 3 s
@@ -78,7 +76,7 @@ def main():
         print(("PASS " if cond else "FAIL ") + text, flush=True)
         ok = ok and bool(cond)
 
-    cases = {h: os.path.join(ROOT, "xml_cases", n) for h, n in
+    cases = {h: os.path.join(XML_CASES, n) for h, n in
              ((10, "tcase2_cohesive_slope.xml"), (5, "tcase2_cohesive_slope_H5.xml"))}
     dp = 0.25
     fos = {}
@@ -90,7 +88,7 @@ def main():
     # 1. The stable twin.
     out5 = os.path.join(work, "H5")
     run(args.talus, cases[5], out5, tmax=4.0)
-    res5, snaps5, _ = tcase2_analysis.analyse(out5, fos[5][0])
+    res5, snaps5, _ = tcase2.analyse(out5, fos[5][0])
     check(res5["max_disp_after_settling"] < TOL_STAND,
           "H = 5 m stands: max displacement from 1 s to 4 s %.4f m < %.3f m"
           % (res5["max_disp_after_settling"], TOL_STAND))
@@ -101,7 +99,7 @@ def main():
     # 2. The failing slope to T_FAIL.
     out10 = os.path.join(work, "H10")
     run(args.talus, cases[10], out10, tmax=T_FAIL)
-    res10, _, _ = tcase2_analysis.analyse(out10, fos[10][0])
+    res10, _, _ = tcase2.analyse(out10, fos[10][0])
     en = res10["energy"]
     check(abs(res10["t_end"] - T_FAIL) < 1e-9 and res10["all_finite"],
           "H = 10 m runs to %.3f s with finite positions" % res10["t_end"])

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """T-Case 1 validation: a case of xml_cases/ (default tcase1_granular_collapse_E084.xml,
 E = 0.84 MPa, the validated soil configuration), run to 1 s and analysed by
-tools/tcase1_analysis.py against the experiment of Bui et al. 2008.
+talus_tools.tcases.tcase1 against the experiment of Bui et al. 2008.
 
-  tcase1_check.py TALUS_EXE --dp 0.004                      CI (label validation), coarse
-  tcase1_check.py TALUS_EXE --dp 0.002 [--case NAME]        full resolution (label long)
+  python3 -m talus_tools.tcases.tcase1_check TALUS_EXE --dp 0.004                  CI (label validation), coarse
+  python3 -m talus_tools.tcases.tcase1_check TALUS_EXE --dp 0.002 [--case NAME]    full resolution (label long)
 
 NAME: tcase1_granular_collapse (E = 8.4 MPa), tcase1_granular_collapse_E084 (the default), both
 the validated configuration; ..._E084_mu_i (the mu(I) friction) and ..._constphi,
@@ -35,10 +35,9 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
-import tcase1_analysis  # noqa: E402
+from talus_tools import run_summary
+from talus_tools.paths import XML_CASES
+from talus_tools.tcases import tcase1
 
 TOL = {  # dp -> (run-out rel, wall height abs m, RMS m, angle deg, deposit area rel. to the initial)
     0.002: (0.15, 0.004, 0.004, 5.0, 0.03),
@@ -59,7 +58,7 @@ def main():
         sys.exit(f"no tolerances stated for dp = {args.dp}")
     tol_run, tol_wall, tol_rms, tol_angle, tol_area = TOL[args.dp]
 
-    xml = open(os.path.join(ROOT, "xml_cases", args.case + ".xml")).read()
+    xml = open(os.path.join(XML_CASES, args.case + ".xml")).read()
     if 'dp="0.002"' not in xml:
         sys.exit(f"{args.case}.xml no longer sets dp=\"0.002\"")
     xml = xml.replace('dp="0.002"', f'dp="{args.dp}"')
@@ -70,13 +69,10 @@ def main():
     out = os.path.join(work, "out")
     subprocess.run([args.talus, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
     subprocess.run([args.talus, "run", out, "--quiet"], check=True)
-    r = tcase1_analysis.analyse(out)
-    print("\n".join(tcase1_analysis.report(r)))
-    wall_s = None
-    for line in open(os.path.join(out, "run.log")):
-        if line.startswith("wall time ="):
-            wall_s = float(line.split()[3])
-    removed = int(open(os.path.join(out, "run.log")).read().split("particles removed (left the domain) = ")[1].split()[0])
+    r = tcase1.analyse(out)
+    print("\n".join(tcase1.report(r)))
+    summary = run_summary.read(out)
+    wall_s, removed = summary["wall_s"], summary["particles"]["removed"]
 
     fl = r["failure_line"]
     checks = [
@@ -100,7 +96,7 @@ def main():
     for name, ok, value in checks:
         print(f"{'PASS' if ok else 'FAIL'}  {name}: {value}")
         failed += not ok
-    print(f"{args.case}: dp = {args.dp} m, {r['soil_particles']} soil particles, {r['step']} steps, wall time {wall_s} s")
+    print(f"{args.case}: dp = {args.dp} m, {r['soil_particles']} soil particles, {r['step']} steps, wall time {wall_s:.6g} s")
     sys.exit(1 if failed else 0)
 
 

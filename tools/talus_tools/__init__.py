@@ -1,0 +1,19 @@
+"""Talus' Python tools: one reader for each file that `talus run` writes, and the analyses that
+use them. The readers:
+
+  snapshots     parts/part_NNNN.h5 in order, and a group's datasets of one snapshot
+  probes        probes.csv (and the CSV of `talus measure`)
+  bodies        bodies.csv, the rigid bodies' time series
+  run_summary   run.json, the run's machine-readable summary beside run.log
+
+and beside them case_xml (variants of a case's XML text), srf_sweep (the factor of safety by
+strength reduction), footing and column_phi30 (the cases that a bench and a test share), and
+tcases/ (T-Cases 1 and 2: their analyses, benches and checks).
+
+`tools/setup.sh` installs the package in place (pip install -e); the tests run it from the tree
+under test (PYTHONPATH=tools). Errors in what a reader is given raise ReadError, whose message
+is one line naming the file.
+"""
+from talus_tools.errors import ReadError
+
+__all__ = ["ReadError"]

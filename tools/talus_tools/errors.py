@@ -1,0 +1,5 @@
+"""The error the readers raise for missing or malformed output: one line that names the file."""
+
+
+class ReadError(Exception):
+    pass
