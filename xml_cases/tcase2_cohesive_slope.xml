@@ -11,7 +11,7 @@
      The soil runs Talus' validated configuration (docs/validation.md, "The soil configuration"),
      with hourglass control 0.2. Stages: K0 = 1 - sin phi initial stress, damped settling to t = 1 s (Bui & Fukagawa,
      xi = 0.02), then free motion. Strength reduction: srf="F" srf_from="1" srf_ramp="1" on
-     <soil>, or tools/srf_sweep.py for a series and the factor of safety.
+     <soil>, or tools/talus_tools/srf_sweep.py for a series and the factor of safety.
      The stable twin (H = 5 m, FoS 1.31) is tcase2_cohesive_slope_H5.xml.
      talus gencase xml_cases/tcase2_cohesive_slope.xml out/tcase2 && talus run out/tcase2 -->
 <talus version="1" name="tcase2_cohesive_slope" dim="2">

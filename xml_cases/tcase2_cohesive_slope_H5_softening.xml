@@ -6,7 +6,7 @@
      gives FoS 1.297 with the peak strength and 0.782 with the residual one on this lattice, so
      the SPH factor of safety by strength reduction, which divides peak and residual alike, must
      lie between them (docs/validation.md, "T-Case 2 with strain softening").
-     The factor of safety: tools/srf_sweep.py on this case, bisecting from 0.75 to 1.35 (docs/validation.md). -->
+     The factor of safety: tools/talus_tools/srf_sweep.py on this case, bisecting from 0.75 to 1.35 (docs/validation.md). -->
 <talus version="1" name="tcase2_cohesive_slope_H5_softening" dim="2">
   <constants dp="0.25" hdp="1.5" kernel="wendland" cfl="0.2" gravity="0 -9.81"/>
   <materials>

@@ -5,7 +5,7 @@
 // does in a slide, that term pulls the soil particle towards the rock particles. Nothing in
 // the SPH terms pushes back, so the particle creeps into the rock. The 45 deg study slope
 // with huge rocks (dp 0.1 m, 5 s) ended with 38 soil particles inside rocks, the deepest
-// 1.6 dp below the surface (tools/hard_case_checks.py). Fixed walls showed no such leak.
+// 1.6 dp below the surface (tools/talus_tools/hard_case_checks.py). Fixed walls showed no such leak.
 //
 // The law: each rock particle is a disc (2D) or sphere (3D) of radius r0 = 0.75 dp that a soil
 // particle centre may not enter. Inside it the soil particle gets a spring acceleration

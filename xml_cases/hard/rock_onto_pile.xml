@@ -2,7 +2,7 @@
 <!-- Hard case (issue "Reliable", item 6): a 0.2 m granite disc thrown down at 10 m/s with spin
      onto a pile of three stiff (E 50 GPa) blocks on a floor between two walls, 0.6 s: the
      impact at 0.04 s, the rebounds, the pile at rest. The idle water tank at x = 5 gives the
-     run a continuum (a case needs one). Checks: bench/hard_cases.py (tools/hard_case_checks.py). -->
+     run a continuum (a case needs one). Checks: bench/hard_cases.py (tools/talus_tools/hard_case_checks.py). -->
 <talus version="1" name="rock_onto_pile" dim="2">
   <constants dp="0.04" hdp="1.5" cfl="0.2" gravity="0 -9.81"/>
   <materials>

@@ -2,7 +2,7 @@
 <!-- Hard case (issue "Reliable", item 6): three stiff (E 50 GPa) 0.2 m granite blocks stacked on
      a floor, the upper two shifted by 2 cm and -1 cm (a stable stack that loads its contacts
      off-centre), at rest for 10 s. The idle water tank at x = 5 gives the run a continuum.
-     Checks: bench/hard_cases.py (tools/hard_case_checks.py). -->
+     Checks: bench/hard_cases.py (tools/talus_tools/hard_case_checks.py). -->
 <talus version="1" name="rock_stack" dim="2">
   <constants dp="0.04" hdp="1.5" cfl="0.2" gravity="0 -9.81"/>
   <materials>
