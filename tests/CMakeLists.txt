@@ -75,6 +75,14 @@ add_test(NAME bad_input_corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_cases.py
           $<TARGET_FILE:talus> ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/cases)
 set_tests_properties(bad_input_corpus PROPERTIES LABELS unit)
+# The readers of tools/talus_tools (snapshots, probes, bodies, run.json) on a short fluid run
+# and the rock drop: the order, the values, the one-line errors (a few seconds).
+if("fluid" IN_LIST TALUS_MODULES AND "soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
+  add_test(NAME talus_tools_readers
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/talus_tools_readers_check.py
+            $<TARGET_FILE:talus>)
+  set_tests_properties(talus_tools_readers PROPERTIES LABELS unit)
+endif()
 # Every shipped and generated XML file (cases, study cases, case.xmf, parts.xmf, parts.pvd) is
 # well-formed by Python's strict parser (it runs xml_cases/rock_drop.xml: fluid and rocks).
 if("fluid" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
