@@ -22,14 +22,10 @@ from 1 to 5.5 mm, so this test fails on the run-out, which docs/validation.md re
 open finding.
 """
 import argparse
-import os
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bench"))
-import column_phi30  # noqa: E402
+from talus_tools import column_phi30
 
 FINE = {"runout_m": 0.3325, "surface_angle_deg": 19.70}   # dp 1 mm, bench/column_phi30.py
 TOL_ANGLE_DEG = 1.0
