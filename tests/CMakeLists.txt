@@ -152,10 +152,9 @@ if("soil" IN_LIST TALUS_MODULES)
   # The infinite slope (tests/verification/infinite_slope_check.py, docs/validation.md): in CI
   # the layer at beta_c - 2 deg stands (dp 5 mm, hourglass 0.05, to 0.5 s; 14 s alone on 2 cores,
   # 60-160 s beside other runs). The long
-  # tests run both sides of beta_c to 1 s: with hourglass 0 every check holds; with hourglass
-  # 0.2 (the setting used for flowing soil) the check that the shear sits at the floor fails,
-  # a finding that the test keeps asserting (the control's viscosity spreads the shear over the
-  # depth).
+  # tests run both sides of beta_c to 1 s: with hourglass 0 and with the configuration's 0.05
+  # every check holds (at 0.2 the check that the shear sits at the floor failed: the control's
+  # viscosity spread the shear over the depth).
   add_test(NAME infinite_slope_stands
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
             $<TARGET_FILE:talus> --only below --tmax 0.5)
