@@ -12,8 +12,6 @@ endif()
 
 option(TALUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALUS_SANITIZE_FULL "With TALUS_SANITIZE: every ASan and UBSan check (slower)" OFF)
-option(TALUS_SOIL_PAIR_FLOAT
-       "Soil-soil pair terms in single precision (an experiment: docs/performance.md, Precision)" OFF)
 option(TALUS_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(TALUS_LTO "Link-time optimisation in Release builds (docs/performance.md, step 8)" ON)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -44,9 +42,6 @@ if(TALUS_LTO)
   else()
     message(STATUS "TALUS_LTO: link-time optimisation not supported here: ${talus_ipo_msg}")
   endif()
-endif()
-if(TALUS_SOIL_PAIR_FLOAT)
-  add_compile_definitions(TALUS_SOIL_PAIR_FLOAT=1)
 endif()
 if(TALUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

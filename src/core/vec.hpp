@@ -18,12 +18,7 @@ struct Sym3 {
   double mean() const { return trace() / 3.0; }
 };
 
-// A Sym3 in single precision (the soil pair terms' float variant, TALUS_SOIL_PAIR_FLOAT).
-struct Sym3f {
-  std::array<float, 6> c{0, 0, 0, 0, 0, 0};
-};
-
-// kSymIndex[a][b]: where component (a, b) sits in Sym3::c and Sym3f::c (xx, yy, zz, xy, yz,
+// kSymIndex[a][b]: where component (a, b) sits in Sym3::c (xx, yy, zz, xy, yz,
 // zx); pair loops use it to contract a stress with a D-vector.
 inline constexpr int kSymIndex[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
 

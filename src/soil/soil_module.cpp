@@ -24,7 +24,7 @@ namespace talus {
 
 namespace {
 
-// (T g)_a = sum_b T_ab g_b over the first D axes (plane strain: x, y); T a Sym3 or a Sym3f.
+// (T g)_a = sum_b T_ab g_b over the first D axes (plane strain: x, y).
 template <int D, class SymT, class VecT>
 VecT contract(const SymT& T, const VecT& g) {
   VecT out;
@@ -82,8 +82,7 @@ Sym3 reflect(const Sym3& s, const Vec<D>& n) {
   return soil::to_sym3(M * soil::to_matrix(s) * M);
 }
 
-// out = C g with C a row-major D x D matrix (a Bonet & Lok correction, corr_ and corr_s_),
-// in the precision of the output (Real in the soil-soil loop, double for walls).
+// out = C g with C a row-major D x D matrix (a Bonet & Lok correction, corr_ and corr_s_).
 template <int D, class Out, class G>
 void corrected(const std::array<double, D * D>& C, const G& g, Out& out) {
   using S = std::decay_t<decltype(out[0])>;
@@ -464,33 +463,6 @@ void SoilModule<D>::correction_with(Simulation<D>& sim, const K& kernel, const P
   for (std::size_t j = 0; j < ns; ++j) corr_s_[j] = invert(ms_t_, j, kSolidMinEig);
 }
 
-#ifdef TALUS_SOIL_PAIR_FLOAT
-// Float copies of what the soil-soil pair terms read, once per rate evaluation (rates_with).
-template <int D>
-void SoilModule<D>::fill_float_copies() {
-  const std::size_t n = g_.size();
-  xf_.resize(n);
-  vf_.resize(n);
-  rhof_.resize(n);
-  massf_.resize(n);
-  volf_.resize(n);
-  sigf_.resize(n);
-  artf_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    xf_[i] = g_.pos()[i].template cast<float>();
-    vf_[i] = g_.vel()[i].template cast<float>();
-    rhof_[i] = static_cast<float>(g_.rho()[i]);
-    massf_[i] = static_cast<float>(g_.mass()[i]);
-    volf_[i] = static_cast<float>(vol_[i]);
-    for (int c = 0; c < 6; ++c) {
-      sigf_[i].c[c] = static_cast<float>(stress_[i].c[c]);
-      artf_[i].c[c] = static_cast<float>(art_[i].c[c]);
-    }
-  }
-}
-#endif
-
 // L M^-1 for the hourglass control, M summed over the threads: exact for a linear velocity
 // field wherever M is invertible, at a free surface (smallest eigenvalue of M about 0.5) and
 // a corner too, where L alone falls short by the kernel's missing part and the control would
@@ -568,32 +540,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   if (reactions) wall_f_t_.prepare(nt);
   if (hg) hgm_t_.prepare(nt);
 
-#ifdef TALUS_SOIL_PAIR_FLOAT
-  using Real = float;
-  using VecR = Eigen::Matrix<float, D, 1>;
-  using SymR = Sym3f;
-  fill_float_copies();
-  const VecR* xr = xf_.data();
-  const VecR* vr = vf_.data();
-  const Real* rhor = rhof_.data();
-  const Real* massr = massf_.data();
-  const Real* volr = volf_.data();
-  const SymR* sigr = sigf_.data();
-  const SymR* artr = artf_.data();
-#else
-  using Real = double;
-  using VecR = Vec<D>;
-  using SymR = Sym3;
-  const VecR* xr = x;
-  const VecR* vr = v;
-  const Real* rhor = rho;
-  const Real* massr = mass;
-  const Real* volr = vol;
-  const SymR* sigr = sig;
-  const SymR* artr = art;
-#endif
-  const Real h_r = static_cast<Real>(h), eta2_r = static_cast<Real>(eta2);
-  const Real alpha_cp_r = static_cast<Real>(-alpha * cp_), beta_r = static_cast<Real>(beta);
 
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
@@ -616,11 +562,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
         double Li[D * D] = {};
         Mat Mhg{};
         Sym3 Dfi;
-        // Soil-soil pair terms in the pair type Real (double; float with TALUS_SOIL_PAIR_FLOAT,
-        // from the float copies, docs/performance.md "Precision"); the sums stay double.
-        const VecR xri = xr[i], vri = vr[i];
-        const Real rhori = rhor[i], mri = massr[i], volri = volr[i];
-        const SymR sri = sigr[i], Rri = artr[i];
         for (std::uint32_t k = 0; k < cnt; ++k) {
           // Plain scalar arrays, not Eigen 2-vectors: with Eigen the pair force was computed
           // lane by lane, stored and reloaded as one packed value, a load the CPU cannot
@@ -628,111 +569,103 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           // on it; the gain measured was a few per cent, docs/performance.md step 6). Same
           // operations in the same order: results bitwise the same.
           const std::uint32_t j = nb[k];
-          const Real r2 = static_cast<Real>(nb_r2[k]);
-          const Real r = std::sqrt(r2);
-          const Real F = static_cast<Real>(kernel.F(r));
-          const VecR& xj = xr[j];
-          const VecR& vj = vr[j];
-          Real gW[D], dv[D];
-          Real vdx = 0;
+          const double r2 = nb_r2[k];
+          const double r = std::sqrt(r2);
+          const double F = kernel.F(r);
+          const Vec<D>& xj = x[j];
+          const Vec<D>& vj = v[j];
+          double gW[D], dv[D];
+          double vdx = 0;
           for (int a = 0; a < D; ++a) {
             // x_i - x_j by the minimum image along x (core/periodic.hpp).
-            const Real dxa = a == 0 ? per.image(xri[0] - xj[0]) : xri[a] - xj[a];
+            const double dxa = a == 0 ? per.image(xi[0] - xj[0]) : xi[a] - xj[a];
             gW[a] = F * dxa;
-            dv[a] = vri[a] - vj[a];
+            dv[a] = vi[a] - vj[a];
             vdx += dv[a] * dxa;
           }
-          const Real rhoj = rhor[j], mj = massr[j];
-          const Real mu = monaghan_mu(h_r, vdx, r2, eta2_r);
-          const Real pi_ij = monaghan_pi(vdx, mu, alpha_cp_r, beta_r, rhori, rhoj);
-          visc_i = std::max(visc_i, static_cast<double>(std::abs(mu)));
-          const Real inv_rr = Real(1) / (rhori * rhoj);
-          const SymR& sj = sigr[j];
+          const double rhoj = rho[j], mj = mass[j];
+          const double mu = monaghan_mu(h, vdx, r2, eta2);
+          const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj);
+          visc_i = std::max(visc_i, std::abs(mu));
+          const double inv_rr = 1.0 / (rhoi * rhoj);
+          const Sym3& sj = sig[j];
           Vec<D>& Aj = A[j];
-          Real vg = 0;
+          double vg = 0;
           for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
           if (!corr) {
-            Real T[6];
-            for (int c = 0; c < 6; ++c) T[c] = (sri.c[c] + sj.c[c]) * inv_rr;
+            double T[6];
+            for (int c = 0; c < 6; ++c) T[c] = (si.c[c] + sj.c[c]) * inv_rr;
             if (art_on) {
-              const Real fn = static_cast<Real>(art_f_(r));
-              const SymR& Rj = artr[j];
-              for (int c = 0; c < 6; ++c) T[c] += fn * (Rri.c[c] + Rj.c[c]);
+              const double fn = art_f_(r);
+              const Sym3& Rj = art[j];
+              for (int c = 0; c < 6; ++c) T[c] += fn * (Ri.c[c] + Rj.c[c]);
             }
             for (int a = 0; a < D; ++a) {
-              Real s = 0;
+              double s = 0;
               for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
-              const Real f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
-              ai[a] += static_cast<double>(mj * f);
-              Aj[a] -= static_cast<double>(mri * f);
+              const double f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
+              ai[a] += mj * f;
+              Aj[a] -= mi * f;
             }
           } else {
             // Bonet & Lok: each particle's stress acts through its own corrected gradient,
             // (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j).
-            Real gi[D], gj[D];
+            double gi[D], gj[D];
             corrected<D>(corr_[i], gW, gi);
             corrected<D>(corr_[j], gW, gj);
-            const Real fn = art_on ? static_cast<Real>(art_f_(r)) : Real(0);
-            const SymR& Rj = artr[j];
+            const double fn = art_on ? art_f_(r) : 0.0;
+            const Sym3& Rj = art[j];
             for (int a = 0; a < D; ++a) {
-              Real s = 0;
+              double s = 0;
               for (int b = 0; b < D; ++b) {
                 const int q = kSymIndex[a][b];
-                s += (sri.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
-                if (art_on) s += fn * (Rri.c[q] + Rj.c[q]) * gW[b];
+                s += (si.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
+                if (art_on) s += fn * (Ri.c[q] + Rj.c[q]) * gW[b];
               }
-              const Real f = s - pi_ij * gW[a];
-              ai[a] += static_cast<double>(mj * f);
-              Aj[a] -= static_cast<double>(mri * f);
+              const double f = s - pi_ij * gW[a];
+              ai[a] += mj * f;
+              Aj[a] -= mi * f;
             }
           }
           if (hg) {
-            // Hourglass control (soil/hourglass.hpp), in double.
+            // Hourglass control (soil/hourglass.hpp).
             double vij[D], xij[D], e[D];
             for (int a = 0; a < D; ++a) vij[a] = vi[a] - v[j][a], xij[a] = xi[a] - x[j][a];
             xij[0] = per.image(xij[0]);
             // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends.
-            const double Fd = static_cast<double>(F);
             Mat& Mj = hgm_t_.per_thread[t][j];
             for (int a = 0; a < D; ++a)
               for (int b = 0; b < D; ++b) {
-                const double o = Fd * xij[a] * xij[b];
+                const double o = F * xij[a] * xij[b];
                 Mhg[a * D + b] -= vol[j] * o;
                 Mj[a * D + b] -= voli * o;
               }
             soil::hourglass_residual<D>(vij, Lg[i].data(), Lg[j].data(), xij, e);
-            const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j],
-                                                         static_cast<double>(F), nb_r2[k], eta2);
+            const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
             for (int a = 0; a < D; ++a) {
               ai[a] += mass[j] * q * e[a];
               Aj[a] -= mi * q * e[a];
             }
           }
-          dri += static_cast<double>(mj * vg);
+          dri += mj * vg;
           double* Sj = &Sc[S * j];
-          Sj[0] += static_cast<double>(mri * vg);
-          Sj[1] = std::max(Sj[1], static_cast<double>(std::abs(mu)));
+          Sj[0] += mi * vg;
+          Sj[1] = std::max(Sj[1], std::abs(mu));
           // L = -sum V (v_i - v_j) (x) grad_i W for both ends (grad_j W_ji = -grad_i W_ij).
-          const Real volj = volr[j];
+          const double volj = vol[j];
           for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) {
-              const Real o = dv[a] * gW[b];
-              Li[a * D + b] -= static_cast<double>(volj * o);
-              Sj[2 + a * D + b] -= static_cast<double>(volri * o);
+              const double o = dv[a] * gW[b];
+              Li[a * D + b] -= volj * o;
+              Sj[2 + a * D + b] -= voli * o;
             }
           if (diffuse) {
-            // In double, F is the pair's; the float build evaluates the kernel again in double.
             const double rd2 = nb_r2[k];
-            double Fd;
-            if constexpr (std::is_same_v<Real, double>)
-              Fd = F;
-            else
-              Fd = kernel.F(std::sqrt(rd2));
             const double dz = x[j][D - 1] - xi[D - 1];
             Sym3 psi = add_scaled(sig[j], -1.0, si);
             const double dL = p_.rho * gmag * dz;
             for (int c = 0; c < 3; ++c) psi.c[c] -= (c == D - 1 ? 1.0 : p_.k0) * dL;
-            const double w = -diff_coef * Fd * rd2 / (rd2 + eta2);
+            const double w = -diff_coef * F * rd2 / (rd2 + eta2);
             Dfi = add_scaled(Dfi, w * vol[j], psi);
             Df[j] = add_scaled(Df[j], -w * voli, psi);
           }

@@ -117,13 +117,6 @@ class SoilModule final : public Module<D> {
   // renormalise the velocity gradient it keeps (gradv_ = L M^-1, exact for a linear field at a
   // free surface too).
   ThreadArrays<Mat> hgm_t_;
-#ifdef TALUS_SOIL_PAIR_FLOAT
-  // Float copies for the soil-soil pair terms (rates_with; docs/performance.md "Precision").
-  void fill_float_copies();
-  std::vector<Eigen::Matrix<float, D, 1>> xf_, vf_;
-  std::vector<float> rhof_, massf_, volf_;
-  std::vector<Sym3f> sigf_, artf_;
-#endif
 
   SoilParams p_;
   soil::SoilModel* model_ = nullptr;  // p_.model: the constitutive model (soil/soil_model.hpp)
