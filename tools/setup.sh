@@ -41,7 +41,10 @@ installed=$(cd / && python3 -c "import numpy, h5py, matplotlib, talus_tools; pri
 if [ "$installed" != "$here/tools/talus_tools/__init__.py" ]; then
   echo "setup: installing the Python tools (pip install -e .: talus_tools, numpy, h5py, matplotlib)"
   python3 -m pip install --quiet -e "$here" 2>/dev/null ||
-    python3 -m pip install --quiet --break-system-packages -e "$here"
+    python3 -m pip install --quiet --break-system-packages -e "$here" ||
+    echo "setup: warning: pip could not install talus_tools; tools/ scripts and the tests still" \
+         "work (they find it beside them, CTest sets PYTHONPATH=tools); for bench/ scripts" \
+         "set PYTHONPATH=$here/tools" >&2
 fi
 
 if [ $tests = 1 ]; then
