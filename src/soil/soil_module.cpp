@@ -85,10 +85,9 @@ Sym3 reflect(const Sym3& s, const Vec<D>& n) {
 // out = C g with C a row-major D x D matrix (a Bonet & Lok correction, corr_ and corr_s_).
 template <int D, class Out, class G>
 void corrected(const std::array<double, D * D>& C, const G& g, Out& out) {
-  using S = std::decay_t<decltype(out[0])>;
   for (int a = 0; a < D; ++a) {
     out[a] = 0;
-    for (int b = 0; b < D; ++b) out[a] += static_cast<S>(C[a * D + b]) * g[b];
+    for (int b = 0; b < D; ++b) out[a] += C[a * D + b] * g[b];
   }
 }
 
@@ -574,14 +573,14 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           const double F = kernel.F(r);
           const Vec<D>& xj = x[j];
           const Vec<D>& vj = v[j];
-          double gW[D], dv[D];
+          double xij[D], gW[D], dv[D];
           double vdx = 0;
           for (int a = 0; a < D; ++a) {
             // x_i - x_j by the minimum image along x (core/periodic.hpp).
-            const double dxa = a == 0 ? per.image(xi[0] - xj[0]) : xi[a] - xj[a];
-            gW[a] = F * dxa;
+            xij[a] = a == 0 ? per.image(xi[0] - xj[0]) : xi[a] - xj[a];
+            gW[a] = F * xij[a];
             dv[a] = vi[a] - vj[a];
-            vdx += dv[a] * dxa;
+            vdx += dv[a] * xij[a];
           }
           const double rhoj = rho[j], mj = mass[j];
           const double mu = monaghan_mu(h, vdx, r2, eta2);
@@ -628,10 +627,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             }
           }
           if (hg) {
-            // Hourglass control (soil/hourglass.hpp).
-            double vij[D], xij[D], e[D];
-            for (int a = 0; a < D; ++a) vij[a] = vi[a] - v[j][a], xij[a] = xi[a] - x[j][a];
-            xij[0] = per.image(xij[0]);
+            // Hourglass control (soil/hourglass.hpp), on the pair's v_ij = dv and x_ij.
+            double e[D];
             // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends.
             Mat& Mj = hgm_t_.per_thread[t][j];
             for (int a = 0; a < D; ++a)
@@ -640,7 +637,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                 Mhg[a * D + b] -= vol[j] * o;
                 Mj[a * D + b] -= voli * o;
               }
-            soil::hourglass_residual<D>(vij, Lg[i].data(), Lg[j].data(), xij, e);
+            soil::hourglass_residual<D>(dv, Lg[i].data(), Lg[j].data(), xij, e);
             const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
             for (int a = 0; a < D; ++a) {
               ai[a] += mass[j] * q * e[a];
