@@ -214,6 +214,12 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase1_check
             $<TARGET_FILE:talus> --dp 0.004)
   set_tests_properties(tcase1_collapse_dp4mm PROPERTIES LABELS validation)
+  # The same case with integrator="dkd" (one force evaluation per step), against the same
+  # tolerances (about 10 s).
+  add_test(NAME tcase1_collapse_dp4mm_dkd
+    COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase1_check
+            $<TARGET_FILE:talus> --dp 0.004 --integrator dkd)
+  set_tests_properties(tcase1_collapse_dp4mm_dkd PROPERTIES LABELS validation)
   # T-Case 2: the stable twin, the failing slope to 5 s, the SPH FoS within 10 % of Bishop.
   add_test(NAME tcase2_cohesive_slope
     COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase2_check

@@ -14,6 +14,7 @@
 #include "case/case_def.hpp"
 #include "case/xml_well_formed.hpp"
 #include "core/errors.hpp"
+#include "core/module.hpp"
 #include "core/registry.hpp"
 
 namespace talus {
@@ -195,7 +196,7 @@ GeometryCmd read_shape(const XmlElem& e, CaseDef& cd) {
 void read_execution(const XmlElem& e, Execution& ex) {
   ex.tmax = e.num_in("tmax", std::nullopt, 0, kInf, true);
   ex.tout = e.num_in("tout", std::nullopt, 0, kInf, true);
-  ex.integrator = e.choice("integrator", "symplectic", {"symplectic"});
+  ex.integrator = e.choice("integrator", "symplectic", {"symplectic", "dkd"});
   ex.dtmin = e.num_in("dtmin", 1e-9, 0, kInf, true);
   ex.dtmax = e.num_in("dtmax", 1e-2, 0, kInf, true);
   ex.dtini = e.num_in("dtini", 0.0, 0, kInf);
@@ -428,7 +429,19 @@ CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
     d->only_children({});
     d->finish();
   }
-  read_execution(need("execution"), cd.execution);
+  {
+    const XmlElem ex = need("execution");
+    read_execution(ex, cd.execution);
+    // "dkd" needs every module of the case to take part (Module::supports_dkd).
+    if (cd.execution.integrator == "dkd")
+      for (const auto& md : cd.materials) {
+        if (md.module.empty()) continue;
+        const auto m = Registry::instance().make<2>(md.module);
+        if (m && !m->supports_dkd())
+          ex.fail("attribute 'integrator': \"dkd\" is not available with <" + md.tag + "> (module " +
+                  md.module + "), which supports \"symplectic\" only");
+      }
+  }
   if (auto p = root.child("probes")) read_probes(*p, cd);
   if (auto o = root.child("output")) read_output(*o, cd.execution);
   if (auto m = root.child("motion")) read_motion(*m, cd);

@@ -49,6 +49,18 @@ class Module {
   virtual void predict(Simulation<D>& sim, double dt) = 0;
   virtual void correct(Simulation<D>& sim, double dt) = 0;
 
+  // The drift-kick-drift integrator (<execution integrator="dkd">, core/simulation.cpp): one
+  // force evaluation per step, at the half step, and one pass over the pairs at each whole step
+  // for the rates that the velocity drives (the velocity gradient, hence the stress rate, and
+  // the density rate). A module that takes part says so; with "dkd", rates() computes only the
+  // accelerations (and the solids' reactions), predict() drifts to the half step with the
+  // rates of velocity_rates(), correct() kicks the velocity and drifts the positions to the
+  // whole step, and finish_step() drifts the stress and density the second half with the rates
+  // velocity_rates() has just computed there.
+  virtual bool supports_dkd() const { return false; }
+  virtual void velocity_rates(Simulation<D>&) {}
+  virtual void finish_step(Simulation<D>&, double /*dt*/) {}
+
   // Refreshes derived per-particle fields (e.g. pressure) from the current state, for output.
   virtual void update_derived(Simulation<D>&) {}
   // Columns of group() written to snapshots beyond the core ones (pos, vel, rho, mass, id, mat).

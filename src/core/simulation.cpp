@@ -46,6 +46,11 @@ void Simulation<D>::setup(bool fresh) {
     wrap_all();
   }
   sort_solids();
+  if (exec.integrator == "dkd")
+    for (const auto& m : modules)
+      if (!m->supports_dkd())
+        throw InputError("execution: integrator 'dkd' is not available with module '" + m->name() +
+                         "' (it supports 'symplectic' only)");
   for (auto& m : modules) m->setup(*this, fresh);
 }
 
@@ -116,7 +121,7 @@ void Simulation<D>::each_module(Hook&& hook) {
 }
 
 template <int D>
-void Simulation<D>::evaluate() {
+void Simulation<D>::evaluate(bool forces) {
   double t0 = omp_get_wtime();
   if (solids_move() && (!solid_sorted_ || solid_drift_ >= solid_skin_)) sort_solids();
   each_module([&](Module<D>& m) { m.neighbours(*this); });
@@ -125,29 +130,72 @@ void Simulation<D>::evaluate() {
   each_module([&](Module<D>& m) { m.prepare(*this); });
   t0 = omp_get_wtime();
   phases.prepare += t0 - t1;
-  if (solid_force_needed) std::fill(solid_force.begin(), solid_force.end(), Vec<D>::Zero());
-  each_module([&](Module<D>& m) { m.rates(*this); });
+  if (forces) {
+    if (solid_force_needed) std::fill(solid_force.begin(), solid_force.end(), Vec<D>::Zero());
+    each_module([&](Module<D>& m) { m.rates(*this); });
+  } else {
+    each_module([&](Module<D>& m) { m.velocity_rates(*this); });
+  }
   phases.rates += omp_get_wtime() - t0;
 }
 
+// Drift-kick-drift (position Verlet with the stress and density drifting like the positions):
+//   x' = x^n + dt/2 v^n,  sigma' = sigma^n + dt/2 Dsigma(L^n),  rho' = rho^n + dt/2 Drho^n
+//   v^{n+1} = v^n + dt a(x', sigma', rho'),  x^{n+1} = x' + dt/2 v^{n+1}
+//   sigma^{n+1} = sigma' + dt/2 Dsigma(L^{n+1}),  rho^{n+1} = rho' + dt/2 Drho^{n+1}
+// with L^{n+1} from x^{n+1}, v^{n+1}. For the elastic wave sigma <-> v it is the leapfrog: second
+// order, time reversible and without growth below its stability limit, where the symplectic
+// predictor-corrector, a midpoint rule for that pair, grows a little at every dt (docs/
+// design.md, "Time integration"). One force evaluation and one velocity pass per step, against
+// two full evaluations.
 template <int D>
-void Simulation<D>::advance() {
-  // Stage 1: rates at t^n, dt from them, predictor to t^n + dt/2.
-  evaluate();
+void Simulation<D>::advance_dkd() {
+  if (!dkd_rates_fresh) evaluate(false);
+  const double d = predict_forces_correct();
+  evaluate(false);
+  const double t0 = omp_get_wtime();
+  each_module([&](Module<D>& m) { m.finish_step(*this, d); });
+  const long removed_before = removed;
+  end_step(d);
+  phases.integrate += omp_get_wtime() - t0;
+  // Removed particles no longer push their neighbours: the rates of those left are recomputed
+  // now, before a snapshot may store them.
+  if (removed != removed_before) evaluate(false);
+  dkd_rates_fresh = true;
+}
+
+template <int D>
+double Simulation<D>::predict_forces_correct() {
   const double d = choose_dt();
   double t0 = omp_get_wtime();
   each_module([&](Module<D>& m) { m.predict(*this, d); });
   phases.integrate += omp_get_wtime() - t0;
-  // Stage 2: rates at the half step, corrector to t^n + dt.
   evaluate();
   t0 = omp_get_wtime();
   each_module([&](Module<D>& m) { m.correct(*this, d); });
+  phases.integrate += omp_get_wtime() - t0;
+  return d;
+}
+
+template <int D>
+void Simulation<D>::end_step(double d) {
   dt = d;
   time = time + d == t_stop || d == t_stop - time ? t_stop : time + d;
   ++step;
   stats.add(d);
   check_finite();
   remove_outside();
+}
+
+template <int D>
+void Simulation<D>::advance() {
+  if (exec.integrator == "dkd") return advance_dkd();
+  // Stage 1: rates at t^n, dt from them, predictor to t^n + dt/2; stage 2: rates at the half
+  // step, corrector to t^n + dt.
+  evaluate();
+  const double d = predict_forces_correct();
+  const double t0 = omp_get_wtime();
+  end_step(d);
   phases.integrate += omp_get_wtime() - t0;
 }
 

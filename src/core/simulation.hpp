@@ -109,11 +109,22 @@ class Simulation {
   bool solids_move() const { return !bodies.empty(); }
   // One time step (predictor and corrector). Throws RunError if a guard trips.
   void advance();
+  // "dkd": whether the modules hold the velocity-driven rates of the current state (a resumed
+  // run restores them from the snapshot); otherwise the next step computes them first.
+  bool dkd_rates_fresh = false;
   std::size_t num_particles() const;
   std::size_t num_continuum() const;
 
  private:
-  void evaluate();
+  // One pass of every module: neighbours, prepare, then rates (`forces`) or, for "dkd" at a
+  // whole step, velocity_rates (the rates the velocity drives).
+  void evaluate(bool forces = true);
+  void advance_dkd();
+  // dt from the last rates, every module's predict, the force evaluation at the half step and
+  // every module's correct: the part both schemes share. Returns dt.
+  double predict_forces_correct();
+  // The clock, the step statistics, the NaN check and the removal of particles that left.
+  void end_step(double d);
   // Calls hook(module) for every module in order, adding its wall time to phases.module.
   template <class Hook>
   void each_module(Hook&& hook);

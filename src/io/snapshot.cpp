@@ -333,6 +333,8 @@ void restore_snapshot(Simulation<D>& sim, const SnapshotData& snap, const std::s
     m->restore_state(sim, fields);
   }
   sim.reset_solid_grid();
+  // "dkd": the modules restored the rates of the snapshot's state with it.
+  sim.dkd_rates_fresh = true;
 }
 
 std::vector<std::string> list_snapshots(const std::string& outdir) {

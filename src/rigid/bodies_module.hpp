@@ -42,6 +42,9 @@ class BodiesModule final : public Module<D> {
   void rates(Simulation<D>& sim) override;
   void predict(Simulation<D>& sim, double dt) override;
   void correct(Simulation<D>& sim, double dt) override;
+  // "dkd": the same predictor (the half step, with the loads of the last force evaluation) and
+  // corrector (the whole step from the start, with the half step's loads): position Verlet.
+  bool supports_dkd() const override { return true; }
 
   std::string state_name() const override { return "bodies"; }
   typename Module<D>::Fields state() const override;

@@ -141,6 +141,11 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
   }
   gravity_zero_ = sim.gravity.norm() == 0;
   h_ = sim.h;
+  dkd_ = sim.exec.integrator == "dkd";
+  // The mu(I) model keeps each particle's cone from the last rate pass, which a snapshot does
+  // not hold: a resumed dkd run would start from the static cone.
+  if (dkd_ && model_->name() == "mu-i")
+    throw InputError("soil '" + p_.name + "': model=\"mu-i\" needs integrator=\"symplectic\"");
   if (fresh) {
     pos0_ = g_.pos();
     std::fill(eps_p_.begin(), eps_p_.end(), 0.0);
@@ -373,8 +378,20 @@ void SoilModule<D>::rates(Simulation<D>& sim) {
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
     with_periodic(sim.periodic, [&](const auto& per) {
       if (p_.gradient_correction) correction_with(sim, k, per);
-      rates_with(sim, k, per);
+      if (dkd_)
+        this->template rates_with<Pass::Force>(sim, k, per);
+      else
+        this->template rates_with<Pass::All>(sim, k, per);
     });
+  });
+}
+
+template <int D>
+void SoilModule<D>::velocity_rates(Simulation<D>& sim) {
+  select_strength(sim.time);
+  with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
+    with_periodic(sim.periodic,
+                  [&](const auto& per) { this->template rates_with<Pass::Velocity>(sim, k, per); });
   });
 }
 
@@ -490,8 +507,12 @@ typename SoilModule<D>::Mat SoilModule<D>::renormalised_gradient(const Eigen::Ma
 }
 
 template <int D>
-template <class K, class P>
+template <typename SoilModule<D>::Pass kPass, class K, class P>
 void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
+  // kV: the rates the velocity drives (density rate, velocity gradient, stress rate, dt);
+  // kF: the accelerations and the solids' reactions. The symplectic scheme computes both in
+  // one pass, "dkd" each in its own (Module::supports_dkd).
+  constexpr bool kV = kPass != Pass::Force, kF = kPass != Pass::Velocity;
   const std::size_t n = g_.size();
   const Vec<D>* x = g_.pos().data();
   const Vec<D>* v = g_.vel().data();
@@ -530,7 +551,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   acc_t_.prepare(nt);
   sca_t_.prepare(nt);
   if (diffuse) diff_t_.prepare(nt);
-  const bool reactions = sim.solid_force_needed;
+  const bool reactions = kF && sim.solid_force_needed;
   const std::size_t ns = s.size();
   // Rock particles (solid_body >= 0) also repel soil particles that come too close
   // (rock_barrier.hpp); a case without rocks never tests it.
@@ -543,21 +564,21 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
       [&](int t) {
-        acc_t_.zeroed(t, n, Vec<D>::Zero());
-        sca_t_.zeroed(t, S * n, 0.0);
-        if (diffuse) diff_t_.zeroed(t, n, Sym3{});
+        if (kF) acc_t_.zeroed(t, n, Vec<D>::Zero());
+        if (kV) sca_t_.zeroed(t, S * n, 0.0);
+        if (kV && diffuse) diff_t_.zeroed(t, n, Sym3{});
         if (reactions) wall_f_t_.zeroed(t, ns, Vec<D>::Zero());
-        if (hg) hgm_t_.zeroed(t, n, Mat{});
+        if (kV && hg) hgm_t_.zeroed(t, n, Mat{});
       },
       [&](int t, std::size_t i, const std::uint32_t* nb, const double* nb_r2, std::uint32_t cnt) {
-        std::vector<Vec<D>>& A = acc_t_.per_thread[t];
-        double* Sc = sca_t_.per_thread[t].data();
-        Sym3* Df = diffuse ? diff_t_.per_thread[t].data() : nullptr;
+        Vec<D>* A = kF ? acc_t_.per_thread[t].data() : nullptr;
+        double* Sc = kV ? sca_t_.per_thread[t].data() : nullptr;
+        Sym3* Df = kV && diffuse ? diff_t_.per_thread[t].data() : nullptr;
         const Vec<D> xi = x[i], vi = v[i];
         const double rhoi = rho[i], mi = mass[i], voli = vol[i];
         const Sym3 si = sig[i], Ri = art[i];
         Vec<D> ai = Vec<D>::Zero();
-        double dri = 0, visc_i = Sc[S * i + 1];
+        double dri = 0, visc_i = kV ? Sc[S * i + 1] : 0.0;
         double Li[D * D] = {};
         Mat Mhg{};
         Sym3 Dfi;
@@ -584,52 +605,62 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           }
           const double rhoj = rho[j], mj = mass[j];
           const double mu = monaghan_mu(h, vdx, r2, eta2);
-          const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj);
-          visc_i = std::max(visc_i, std::abs(mu));
-          const double inv_rr = 1.0 / (rhoi * rhoj);
-          const Sym3& sj = sig[j];
-          Vec<D>& Aj = A[j];
-          double vg = 0;
-          for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
-          if (!corr) {
-            double T[6];
-            for (int c = 0; c < 6; ++c) T[c] = (si.c[c] + sj.c[c]) * inv_rr;
-            if (art_on) {
-              const double fn = art_f_(r);
-              const Sym3& Rj = art[j];
-              for (int c = 0; c < 6; ++c) T[c] += fn * (Ri.c[c] + Rj.c[c]);
-            }
-            for (int a = 0; a < D; ++a) {
-              double s = 0;
-              for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
-              const double f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
-              ai[a] += mj * f;
-              Aj[a] -= mi * f;
-            }
-          } else {
-            // Bonet & Lok: each particle's stress acts through its own corrected gradient,
-            // (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j).
-            double gi[D], gj[D];
-            corrected<D>(corr_[i], gW, gi);
-            corrected<D>(corr_[j], gW, gj);
-            const double fn = art_on ? art_f_(r) : 0.0;
-            const Sym3& Rj = art[j];
-            for (int a = 0; a < D; ++a) {
-              double s = 0;
-              for (int b = 0; b < D; ++b) {
-                const int q = kSymIndex[a][b];
-                s += (si.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
-                if (art_on) s += fn * (Ri.c[q] + Rj.c[q]) * gW[b];
+          if constexpr (kV) visc_i = std::max(visc_i, std::abs(mu));
+          if constexpr (kF) {
+            const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj);
+            const double inv_rr = 1.0 / (rhoi * rhoj);
+            const Sym3& sj = sig[j];
+            Vec<D>& Aj = A[j];
+            if (!corr) {
+              double T[6];
+              for (int c = 0; c < 6; ++c) T[c] = (si.c[c] + sj.c[c]) * inv_rr;
+              if (art_on) {
+                const double fn = art_f_(r);
+                const Sym3& Rj = art[j];
+                for (int c = 0; c < 6; ++c) T[c] += fn * (Ri.c[c] + Rj.c[c]);
               }
-              const double f = s - pi_ij * gW[a];
-              ai[a] += mj * f;
-              Aj[a] -= mi * f;
+              for (int a = 0; a < D; ++a) {
+                double s = 0;
+                for (int b = 0; b < D; ++b) s += T[kSymIndex[a][b]] * gW[b];
+                const double f = s - pi_ij * gW[a];  // (T - Pi I) grad W, component a
+                ai[a] += mj * f;
+                Aj[a] -= mi * f;
+              }
+            } else {
+              // Bonet & Lok: each particle's stress acts through its own corrected gradient,
+              // (sigma_i C_i + sigma_j C_j) grad W / (rho_i rho_j).
+              double gi[D], gj[D];
+              corrected<D>(corr_[i], gW, gi);
+              corrected<D>(corr_[j], gW, gj);
+              const double fn = art_on ? art_f_(r) : 0.0;
+              const Sym3& Rj = art[j];
+              for (int a = 0; a < D; ++a) {
+                double s = 0;
+                for (int b = 0; b < D; ++b) {
+                  const int q = kSymIndex[a][b];
+                  s += (si.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
+                  if (art_on) s += fn * (Ri.c[q] + Rj.c[q]) * gW[b];
+                }
+                const double f = s - pi_ij * gW[a];
+                ai[a] += mj * f;
+                Aj[a] -= mi * f;
+              }
             }
-          }
+            if (hg) {
+              // Hourglass control (soil/hourglass.hpp), on the pair's v_ij = dv and x_ij.
+              double e[D];
+              soil::hourglass_residual<D>(dv, Lg[i].data(), Lg[j].data(), xij, e);
+              const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
+              for (int a = 0; a < D; ++a) {
+                ai[a] += mass[j] * q * e[a];
+                Aj[a] -= mi * q * e[a];
+              }
+            }
+          }  // kF
+          if constexpr (!kV) continue;
           if (hg) {
-            // Hourglass control (soil/hourglass.hpp), on the pair's v_ij = dv and x_ij.
-            double e[D];
-            // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends.
+            // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends,
+            // which renormalises the velocity gradient the hourglass control keeps.
             Mat& Mj = hgm_t_.per_thread[t][j];
             for (int a = 0; a < D; ++a)
               for (int b = 0; b < D; ++b) {
@@ -637,13 +668,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                 Mhg[a * D + b] -= vol[j] * o;
                 Mj[a * D + b] -= voli * o;
               }
-            soil::hourglass_residual<D>(dv, Lg[i].data(), Lg[j].data(), xij, e);
-            const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
-            for (int a = 0; a < D; ++a) {
-              ai[a] += mass[j] * q * e[a];
-              Aj[a] -= mi * q * e[a];
-            }
           }
+          double vg = 0;
+          for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
           dri += mj * vg;
           double* Sj = &Sc[S * j];
           Sj[0] += mi * vg;
@@ -675,20 +702,29 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             if (r2 >= r2max) continue;
             const double r = std::sqrt(r2);
             const Vec<D> gW = kernel.F(r) * dx;
+            // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
+            const Vec<D> dv = vi - vext_s[j];
+            const double vdx = dv.dot(dx);
+            const double mu = monaghan_mu(h, vdx, r2, eta2);
+            if constexpr (kV) {
+              visc_i = std::max(visc_i, std::abs(mu));
+              for (int a = 0; a < D; ++a)
+                for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
+              if (hg) {
+                const double F = kernel.F(r);
+                for (int a = 0; a < D; ++a)
+                  for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
+              }
+              dri += m_w * (vi - vs[j]).dot(gW);
+            }
+            if constexpr (!kF) continue;
             const double inv_rr = 1.0 / (rhoi * rho_w);
             Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
             if (art_on) {
               const double fn = art_f_(r);
               for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
             }
-            // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
-            const Vec<D> dv = vi - vext_s[j];
-            const double vdx = dv.dot(dx);
-            const double mu = monaghan_mu(h, vdx, r2, eta2);
             const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
-            visc_i = std::max(visc_i, std::abs(mu));
-            for (int a = 0; a < D; ++a)
-              for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
             Vec<D> fw;
             if (!corr) {
               Sym3 T = add_scaled(si, 1.0, stress_s[j]);
@@ -704,8 +740,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             }
             if (hg) {
               const double F = kernel.F(r);
-              for (int a = 0; a < D; ++a)
-                for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
               // The wall moves as the soil sees it (vext); its gradient is taken as i's.
               double e[D];
               soil::hourglass_residual<D>(dv.data(), Lg[i].data(), Lg[i].data(), dx.data(), e);
@@ -719,17 +753,18 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             ai += fw;
             // Action = reaction: the solid particle gets minus the force it exerts on i.
             if (reactions) wall_f_t_.per_thread[t][j] -= mi * fw;
-            dri += m_w * (vi - vs[j]).dot(gW);
           }
         });
-        A[i] += ai;
-        double* Si = &Sc[S * i];
-        Si[0] += dri;
-        Si[1] = visc_i;
-        for (int q = 0; q < D * D; ++q) Si[2 + q] += Li[q];
-        if (diffuse) Df[i] = add_scaled(Df[i], 1.0, Dfi);
-        if (hg)
-          for (int q = 0; q < D * D; ++q) hgm_t_.per_thread[t][i][q] += Mhg[q];
+        if constexpr (kF) A[i] += ai;
+        if constexpr (kV) {
+          double* Si = &Sc[S * i];
+          Si[0] += dri;
+          Si[1] = visc_i;
+          for (int q = 0; q < D * D; ++q) Si[2 + q] += Li[q];
+          if (diffuse) Df[i] = add_scaled(Df[i], 1.0, Dfi);
+          if (hg)
+            for (int q = 0; q < D * D; ++q) hgm_t_.per_thread[t][i][q] += Mhg[q];
+        }
       });
 
   if (reactions) wall_f_t_.add_to(sim.solid_force, nt);
@@ -740,6 +775,16 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   // Bui & Fukagawa: damping force -c_d v with c_d = xi sqrt(E / (rho h^2)).
   const double c_d = damp ? p_.damping * std::sqrt(p_.E / (p_.rho * h * h)) : 0.0;
   double dt_min = std::numeric_limits<double>::infinity();
+  if constexpr (!kV) {
+    // The accelerations alone.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec<D> ai = gravity - c_d * v[i];
+      for (int t = 0; t < nt; ++t) ai += acc_t_.per_thread[t][i];
+      acc_[i] = ai;
+    }
+    return;
+  }
   soil::SoilModel& model = *model_;
   model.begin_rates(n);
 #pragma omp parallel for schedule(static) reduction(min : dt_min)
@@ -750,13 +795,15 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
     Sym3 Dfi;
     for (int t = 0; t < nt; ++t) {
       const double* St = &sca_t_.per_thread[t][S * i];
-      ai += acc_t_.per_thread[t][i];
+      if constexpr (kF) ai += acc_t_.per_thread[t][i];
       dri += St[0];
       visc = std::max(visc, St[1]);
       for (int q = 0; q < D * D; ++q) L[q] += St[2 + q];
       if (diffuse) Dfi = add_scaled(Dfi, 1.0, diff_t_.per_thread[t][i]);
     }
-    acc_[i] = ai;
+    // The velocity pass alone: the force criterion on the acceleration of the last kick.
+    if constexpr (kF) acc_[i] = ai;
+    else ai = acc_[i];
     drho_[i] = dri;
     Eigen::Matrix3d Lm = Eigen::Matrix3d::Zero();
     for (int a = 0; a < D; ++a)
@@ -795,6 +842,7 @@ std::string SoilModule<D>::dt_limiter() const {
 template <int D>
 void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
+  if (dkd_) return drift_first_half(dt);
   grid_.moved(0.5 * dt, g_.vel());
   symplectic_predict<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
@@ -813,6 +861,7 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
 template <int D>
 void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
+  if (dkd_) return kick_and_drift(dt);
   symplectic_correct<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
@@ -825,6 +874,62 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     stress_[i] = add_scaled(stress_n_[i], dt, dstress_[i]);
     eps_p_[i] += model.admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm;
+  }
+}
+
+// "dkd" (core/simulation.cpp): x' = x^n + dt/2 v^n, sigma' and rho' with the rates of the
+// velocity pass at t^n; the velocity at the half step, for the viscous terms of the force
+// pass only, is predicted with the acceleration of the last kick. The half step's return to
+// the cone is a real update: its plastic strain counts. rho_n_ and stress_n_ then hold the
+// half step's density and stress, from which the second half drifts.
+template <int D>
+void SoilModule<D>::drift_first_half(double dt) {
+  grid_.moved(0.5 * dt, g_.vel());
+  symplectic_predict<D>({g_.pos().data(), g_.vel().data(), nullptr, x_n_.data(), v_n_.data(),
+                         nullptr, acc_.data(), nullptr, g_.size()},
+                        dt);
+  rho_n_ = g_.rho();
+  stress_n_ = stress_;
+  drift_state_half(dt, true);
+  rho_n_ = g_.rho();
+  stress_n_ = stress_;
+}
+
+// v^{n+1} = v^n + dt a', x^{n+1} = x^n + dt (v^n + v^{n+1}) / 2 (= x' + dt/2 v^{n+1}). The
+// velocity pass at t^{n+1} then reads the stress and density extrapolated with the rates of
+// t^n, sigma' + dt/2 Dsigma^n and rho' + dt/2 Drho^n, so that its volumes and stress rates are
+// those of t^{n+1} to O(dt^2); finish_step replaces them.
+template <int D>
+void SoilModule<D>::kick_and_drift(double dt) {
+  symplectic_correct<D>({g_.pos().data(), g_.vel().data(), nullptr, x_n_.data(), v_n_.data(),
+                         nullptr, acc_.data(), nullptr, g_.size()},
+                        dt);
+  grid_.moved(0.5 * dt, g_.vel());
+  drift_state_half(dt, false);
+}
+
+template <int D>
+void SoilModule<D>::finish_step(Simulation<D>& sim, double dt) {
+  select_strength(sim.time);
+  drift_state_half(dt, true);
+}
+
+// rho = rho_n_ + dt/2 Drho, sigma = stress_n_ + dt/2 Dsigma returned to the cone, with the
+// rates of the last velocity pass; the return and lambda_dot dt/2 count in eps_p where
+// `plastic_counts` (not for the provisional state of kick_and_drift).
+template <int D>
+void SoilModule<D>::drift_state_half(double dt, bool plastic_counts) {
+  const std::size_t n = g_.size();
+  const double hdt = 0.5 * dt, flow_norm = model_->flow_norm();
+  model_->begin_update(n);
+  const soil::SoilModel& model = *model_;
+  auto& rho = g_.rho();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = rho_n_[i] + hdt * drho_[i];
+    stress_[i] = add_scaled(stress_n_[i], hdt, dstress_[i]);
+    const double ret = model.admissible(i, stress_[i], eps_p_[i]);
+    if (plastic_counts) eps_p_[i] += ret + lambda_dot_[i] * hdt * flow_norm;
   }
 }
 
@@ -844,6 +949,22 @@ void SoilModule<D>::restore(const typename Module<D>::Fields& f) {
     for (int c = 0; c < 6; ++c) stress_[i].c[c] = s[6 * i + c];
     eps_p_[i] = e[i];
     for (int a = 0; a < D; ++a) pos0_[i][a] = g_.pos()[i][a] - d[3 * i + a];
+  }
+  if (dkd_) {
+    const auto& a = need("acc", 3);
+    const auto& dr = need("drho", 1);
+    const auto& ds = need("dstress", 6);
+    const auto& ld = need("lambda_dot", 1);
+    const auto& dt = need("dt_stable", 1);
+    dt_stable_ = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int q = 0; q < D; ++q) acc_[i][q] = a[3 * i + q];
+      drho_[i] = dr[i];
+      for (int c = 0; c < 6; ++c) dstress_[i].c[c] = ds[6 * i + c];
+      lambda_dot_[i] = ld[i];
+      dt_i_[i] = dt[i];
+      dt_stable_ = std::min(dt_stable_, dt[i]);
+    }
   }
   auto it = f.find("grad_v");
   if (it != f.end()) {

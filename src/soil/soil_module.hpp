@@ -42,6 +42,9 @@ class SoilModule final : public Module<D> {
   std::string dt_limiter() const override;
   void predict(Simulation<D>& sim, double dt) override;
   void correct(Simulation<D>& sim, double dt) override;
+  bool supports_dkd() const override { return true; }
+  void velocity_rates(Simulation<D>& sim) override;
+  void finish_step(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
   void reset_neighbours() override { grid_.invalidate(); }
   // Across a periodic seam the reference position moves with the particle, so that disp stays
@@ -49,9 +52,12 @@ class SoilModule final : public Module<D> {
   void wrapped(std::size_t i, double shift) override { pos0_[i][0] += shift; }
   // With hourglass control, also the velocity gradient it reads from the last rates (grad_v),
   // so that a resumed run goes on exactly as the uninterrupted one.
+  // With "dkd", also the rates of the last velocity pass, which the next step starts from.
   std::vector<std::string> output_columns() const override {
-    if (p_.hourglass > 0) return {"stress", "eps_p", "p", "disp", "grad_v"};
-    return {"stress", "eps_p", "p", "disp"};
+    std::vector<std::string> c{"stress", "eps_p", "p", "disp"};
+    if (p_.hourglass > 0) c.push_back("grad_v");
+    if (dkd_) c.insert(c.end(), {"acc", "drho", "dstress", "lambda_dot", "dt_stable"});
+    return c;
   }
   // stress and eps_p as written; the initial positions from pos - disp; grad_v where written
   // (zero otherwise: the first rates then see the full relative velocity).
@@ -62,8 +68,15 @@ class SoilModule final : public Module<D> {
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
   template <class K, class P>
   void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
-  template <class K, class P>
+  // Pass::All: one pass for every rate (symplectic); Velocity and Force: the two passes of
+  // "dkd" (Module::supports_dkd).
+  enum class Pass { All, Velocity, Force };
+  template <Pass kPass, class K, class P>
   void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
+  // "dkd": the first half drift, and the kick with the positions' second half drift.
+  void drift_first_half(double dt);
+  void kick_and_drift(double dt);
+  void drift_state_half(double dt, bool plastic_counts);
   // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
   template <class K, class P>
   void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
@@ -128,6 +141,7 @@ class SoilModule final : public Module<D> {
   double w_dp_ = 0;      // W(dp), for f_ij = (W_ij / W(dp))^n
   soil::ArtificialStressFactor art_f_;  // f_ij^n tabulated in r (artificial_stress_factor.hpp)
   double dt_stable_ = 0;
+  bool dkd_ = false;     // <execution integrator="dkd">
   long outside_cone_at_start_ = 0;
   bool gravity_zero_ = false;
   double h_ = 0;         // smoothing length, for the log

@@ -3,9 +3,9 @@
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
 and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;
-DEM: the contacts' springs), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up.
+DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up.
 
-  resume_check.py TALUS_EXE [--seed N]
+  resume_check.py TALUS_EXE [--seed N] [--cases dem,dem_dkd]
 """
 import argparse
 import glob
@@ -44,6 +44,10 @@ CASES = {
     "soil_hourglass": ("footing_prandtl.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="2"': 'tmax="0.3"'}),
     # Rocks with DEM contacts (walls and each other): the contacts' tangential springs must resume.
     "dem": ("rockfall_dem.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.5"'}),
+    # The same with integrator="dkd": the rates of the last velocity pass, which the next step
+    # starts from (soil/acc, drho, dstress, lambda_dot, dt_stable), must resume too.
+    "dem_dkd": ("rockfall_dem.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.5"',
+                                     'tout="0.05"/>': 'tout="0.05" integrator="dkd"/>'}),
 }
 # Datasets compared in every snapshot, by case: group/field.
 FIELDS = {
@@ -56,6 +60,10 @@ FIELDS = {
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")],
     "dem": [f"soil/{f}" for f in ("pos", "vel", "stress", "id")]
+    + [f"rock/{f}" for f in ("pos", "vel", "force", "body")]
+    + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "contact_force", "contact_pair",
+                               "contact_xi")],
+    "dem_dkd": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "dstress", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "contact_force", "contact_pair",
                                "contact_xi")],
@@ -113,12 +121,13 @@ def main():
     ap.add_argument("talus")
     ap.add_argument("--seed", type=int, default=None)
     ap.add_argument("--threads", default="2")
+    ap.add_argument("--cases", help="comma-separated names of CASES (default: all)")
     args = ap.parse_args()
     seed = args.seed if args.seed is not None else int(time.time())
     rng = random.Random(seed)
     work = tempfile.mkdtemp(prefix="talus_resume_")
     failed = 0
-    for name in CASES:
+    for name in args.cases.split(",") if args.cases else CASES:
         case = make_case(work, name)
         ref, got = os.path.join(work, name + "_ref"), os.path.join(work, name + "_killed")
         gencase(args.talus, case, ref)

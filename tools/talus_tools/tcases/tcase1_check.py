@@ -5,6 +5,7 @@ talus_tools.tcases.tcase1 against the experiment of Bui et al. 2008.
 
   python3 -m talus_tools.tcases.tcase1_check TALUS_EXE --dp 0.004                  CI (label validation), coarse
   python3 -m talus_tools.tcases.tcase1_check TALUS_EXE --dp 0.002 [--case NAME]    full resolution (label long)
+  ... [--integrator dkd]   the same case with the other time integrator
 
 NAME: tcase1_granular_collapse (E = 8.4 MPa), tcase1_granular_collapse_E084 (the default), both
 the validated configuration; ..._E084_mu_i (the mu(I) friction) and ..._constphi,
@@ -53,6 +54,8 @@ def main():
                     help="case in xml_cases/ (tcase1_granular_collapse for E = 8.4 MPa; "
                          "..._E084_mu_i for the mu(I) friction)")
     ap.add_argument("--keep", help="run in this directory and keep it")
+    ap.add_argument("--integrator", choices=["symplectic", "dkd"],
+                    help="run with this integrator instead of the case's")
     args = ap.parse_args()
     if args.dp not in TOL:
         sys.exit(f"no tolerances stated for dp = {args.dp}")
@@ -62,6 +65,10 @@ def main():
     if 'dp="0.002"' not in xml:
         sys.exit(f"{args.case}.xml no longer sets dp=\"0.002\"")
     xml = xml.replace('dp="0.002"', f'dp="{args.dp}"')
+    if args.integrator:
+        if 'integrator="symplectic"' not in xml:
+            sys.exit(f"{args.case}.xml no longer sets integrator=\"symplectic\"")
+        xml = xml.replace('integrator="symplectic"', f'integrator="{args.integrator}"')
     work = args.keep or tempfile.mkdtemp(prefix="talus_tcase1_")
     os.makedirs(work, exist_ok=True)
     case = os.path.join(work, "tcase1.xml")

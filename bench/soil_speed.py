@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""The soil's speed, old binary against new, alternated run by run: the two cases of the
+speed issue, the 45 deg slope with 188 rocks (xml_cases/slope45_earth_rock.xml, dp 0.1 m) to
+0.5 s and T-Case 1 (xml_cases/tcase1_granular_collapse_E084.xml, E 0.84 MPa, dp 2 mm) to
+0.2 s, on 2 threads. Each repeat runs every variant once, in turn: the old binary with the
+cases as they are, and the new binary with each integrator asked for (the case's execution
+attribute replaced). Prints one Markdown table of medians, with the speed-up of each variant
+against the old binary, and writes it to OUT/soil_speed.md.
+
+  bench/soil_speed.py --old OLD_TALUS [--new build/release/talus] [--repeat 3]
+                      [--integrators symplectic,dkd] [--threads 2] [--out out/soil_speed]
+
+OLD_TALUS: a binary built from the commit to compare with (git worktree add, then
+cmake --preset release there). Wall times come from run.json. The machine is shared and
+noisy: compare the ratios of one invocation, not figures across invocations.
+"""
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+
+from talus_tools import run_summary
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = [  # label, case file in xml_cases/, simulated time (s)
+    ("45 deg slope, 188 rocks, dp 0.1 m", "slope45_earth_rock.xml", 0.5),
+    ("T-Case 1, E 0.84 MPa, dp 2 mm", "tcase1_granular_collapse_E084.xml", 0.2),
+]
+
+
+def with_integrator(xml, integrator):
+    """The case text with <execution integrator> set (added where the case leaves it out)."""
+    start = xml.index("<execution")
+    end = xml.index(">", start)
+    tag = xml[start:end]
+    if 'integrator="' in tag:
+        i = tag.index('integrator="')
+        j = tag.index('"', i + len('integrator="'))
+        tag = tag[:i] + f'integrator="{integrator}"' + tag[j + 1:]
+    else:
+        tag = tag.rstrip("/").rstrip() + f' integrator="{integrator}"' + ("/" if tag.endswith("/") else "")
+    return xml[:start] + tag + xml[end:]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--old", required=True, help="the binary to compare with")
+    ap.add_argument("--new", default=os.path.join(ROOT, "build", "release", "talus"))
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--integrators", default="symplectic,dkd")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "soil_speed"))
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    variants = [("old", args.old, None)] + [(f"new, {ig}", args.new, ig) for ig in args.integrators.split(",")]
+    dirs = {}
+    for c, (label, name, _) in enumerate(CASES):
+        xml = open(os.path.join(ROOT, "xml_cases", name)).read()
+        for v, (vlabel, exe, ig) in enumerate(variants):
+            case = os.path.join(args.out, f"case{c}_v{v}.xml")
+            open(case, "w").write(xml if ig is None else with_integrator(xml, ig))
+            d = os.path.join(args.out, f"case{c}_v{v}")
+            subprocess.run([exe, "gencase", case, d, "--force"], check=True, stdout=subprocess.DEVNULL)
+            dirs[c, v] = d
+    walls = {}
+    steps = {}
+    for rep in range(args.repeat):
+        for c, (label, _, tmax) in enumerate(CASES):
+            for v, (vlabel, exe, _) in enumerate(variants):
+                d = dirs[c, v]
+                rc = subprocess.run([exe, "run", d, "--quiet", "--threads", str(args.threads), "--tmax", str(tmax)],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+                if rc != 0:
+                    sys.exit(f"soil_speed: {label}, {vlabel}: talus run exit {rc} ({d}/run.log)")
+                s = run_summary.read(d)
+                walls.setdefault((c, v), []).append(s["wall_s"])
+                steps[c, v] = (s["steps"], s["particles"]["total"])
+                print(f"soil_speed: repeat {rep + 1}: {label}, {vlabel}: {s['wall_s']:.2f} s", flush=True)
+    rows = ["| case | variant | particles | steps | wall (s), median | single runs (s) | "
+            "ns / particle-step | speed-up against old |", "|---|---|---|---|---|---|---|---|"]
+    for c, (label, _, tmax) in enumerate(CASES):
+        base = statistics.median(walls[c, 0])
+        for v, (vlabel, _, _) in enumerate(variants):
+            w = statistics.median(walls[c, v])
+            n_steps, n_part = steps[c, v]
+            rows.append(f"| {label}, {tmax:g} s | {vlabel} | {n_part:,} | {n_steps:,} | {w:.2f} | "
+                        + " / ".join(f"{x:.2f}" for x in walls[c, v])
+                        + f" | {1e9 * w / (n_steps * n_part):.0f} | {base / w:.2f}x |")
+    table = "\n".join(rows)
+    print(table)
+    open(os.path.join(args.out, "soil_speed.md"), "w").write(table + "\n")
+
+
+if __name__ == "__main__":
+    main()
