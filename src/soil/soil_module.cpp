@@ -603,13 +603,18 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             dv[a] = vi[a] - vj[a];
             vdx += dv[a] * xij[a];
           }
+          // The terms in the order of the symplectic scheme's single pass (All), each under the
+          // pass it belongs to.
           const double rhoj = rho[j], mj = mass[j];
           const double mu = monaghan_mu(h, vdx, r2, eta2);
+          const double pi_ij = kF ? monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj) : 0.0;
           if constexpr (kV) visc_i = std::max(visc_i, std::abs(mu));
+          const double inv_rr = 1.0 / (rhoi * rhoj);
+          const Sym3& sj = sig[j];
+          double vg = 0;
+          if constexpr (kV)
+            for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
           if constexpr (kF) {
-            const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj);
-            const double inv_rr = 1.0 / (rhoi * rhoj);
-            const Sym3& sj = sig[j];
             Vec<D>& Aj = A[j];
             if (!corr) {
               double T[6];
@@ -646,9 +651,23 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                 Aj[a] -= mi * f;
               }
             }
-            if (hg) {
-              // Hourglass control (soil/hourglass.hpp), on the pair's v_ij = dv and x_ij.
-              double e[D];
+          }
+          if (hg) {
+            // Hourglass control (soil/hourglass.hpp), on the pair's v_ij = dv and x_ij.
+            double e[D];
+            if constexpr (kV) {
+              // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both
+              // ends, which renormalises the velocity gradient the control keeps.
+              Mat& Mj = hgm_t_.per_thread[t][j];
+              for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b) {
+                  const double o = F * xij[a] * xij[b];
+                  Mhg[a * D + b] -= vol[j] * o;
+                  Mj[a * D + b] -= voli * o;
+                }
+            }
+            if constexpr (kF) {
+              Vec<D>& Aj = A[j];
               soil::hourglass_residual<D>(dv, Lg[i].data(), Lg[j].data(), xij, e);
               const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
               for (int a = 0; a < D; ++a) {
@@ -656,21 +675,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                 Aj[a] -= mi * q * e[a];
               }
             }
-          }  // kF
-          if constexpr (!kV) continue;
-          if (hg) {
-            // M = sum_j V_j grad_i W_ij (x) (x_j - x_i) = -sum_j V_j F x_ij (x) x_ij, both ends,
-            // which renormalises the velocity gradient the hourglass control keeps.
-            Mat& Mj = hgm_t_.per_thread[t][j];
-            for (int a = 0; a < D; ++a)
-              for (int b = 0; b < D; ++b) {
-                const double o = F * xij[a] * xij[b];
-                Mhg[a * D + b] -= vol[j] * o;
-                Mj[a * D + b] -= voli * o;
-              }
           }
-          double vg = 0;
-          for (int a = 0; a < D; ++a) vg += dv[a] * gW[a];
+          if constexpr (!kV) continue;
           dri += mj * vg;
           double* Sj = &Sc[S * j];
           Sj[0] += mi * vg;
