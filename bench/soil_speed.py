@@ -11,7 +11,9 @@ against the old binary, and writes it to OUT/soil_speed.md.
                       [--integrators symplectic,dkd] [--threads 2] [--out out/soil_speed]
 
 OLD_TALUS: a binary built from the commit to compare with (git worktree add, then
-cmake --preset release there). Wall times come from run.json. The machine is shared and
+cmake --preset release there). Every run gets OMP_WAIT_POLICY=passive, so that both binaries
+wait alike (talus sets it itself where nothing is set, src/app/wait_policy.hpp; an older
+binary does not). Wall times come from run.json. The machine is shared and
 noisy: compare the ratios of one invocation, not figures across invocations.
 """
 import argparse
@@ -63,6 +65,8 @@ def main():
             d = os.path.join(args.out, f"case{c}_v{v}")
             subprocess.run([exe, "gencase", case, d, "--force"], check=True, stdout=subprocess.DEVNULL)
             dirs[c, v] = d
+    env = {k: v for k, v in os.environ.items() if k != "GOMP_SPINCOUNT"}
+    env["OMP_WAIT_POLICY"] = "passive"
     walls = {}
     steps = {}
     for rep in range(args.repeat):
@@ -70,7 +74,7 @@ def main():
             for v, (vlabel, exe, _) in enumerate(variants):
                 d = dirs[c, v]
                 rc = subprocess.run([exe, "run", d, "--quiet", "--threads", str(args.threads), "--tmax", str(tmax)],
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+                                    env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
                 if rc != 0:
                     sys.exit(f"soil_speed: {label}, {vlabel}: talus run exit {rc} ({d}/run.log)")
                 s = run_summary.read(d)

@@ -53,7 +53,7 @@ foreach(mod IN LISTS TALUS_MODULES)
   target_link_libraries(talus_lib PUBLIC talus_module_${mod})
 endforeach()
 
-add_executable(talus app/main.cpp app/args.cpp)
+add_executable(talus app/main.cpp app/args.cpp app/wait_policy.cpp)
 target_link_libraries(talus PRIVATE talus_lib)
 set_target_properties(talus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # `talus fos` reads the <soil> element with the soil module's parser when the module is built.

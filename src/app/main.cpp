@@ -12,6 +12,7 @@
 #include <map>
 
 #include "app/args.hpp"
+#include "app/wait_policy.hpp"
 #include "case/case_def.hpp"
 #include "case/particle_generator.hpp"
 #include "core/errors.hpp"
@@ -495,6 +496,7 @@ int cmd_modules() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  talus::passive_wait_by_default(argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     std::fputs(kMainHelp, argc < 2 ? stderr : stdout);
