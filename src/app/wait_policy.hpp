@@ -11,7 +11,8 @@ namespace talus {
 
 // Where neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set: sets OMP_WAIT_POLICY=passive and
 // executes this program again with the same arguments. Returns (and changes nothing) where one
-// of them is set, or where the restart fails.
+// of them is set, or where the restart fails. Under valgrind, set OMP_WAIT_POLICY first: the
+// restart would run the program outside the tool.
 void passive_wait_by_default(char** argv);
 
 }  // namespace talus
