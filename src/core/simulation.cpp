@@ -146,8 +146,8 @@ void Simulation<D>::evaluate(bool forces) {
 // with L^{n+1} from x^{n+1}, v^{n+1}. For the elastic wave sigma <-> v it is the leapfrog: second
 // order, time reversible and without growth below its stability limit, where the symplectic
 // predictor-corrector, a midpoint rule for that pair, grows a little at every dt (docs/
-// design.md, "Time integration"). One force evaluation and one velocity pass per step, against
-// two full evaluations.
+// case-format.md, integrator="dkd"). One force evaluation and one velocity pass per step,
+// against two full evaluations.
 template <int D>
 void Simulation<D>::advance_dkd() {
   if (!dkd_rates_fresh) evaluate(false);
