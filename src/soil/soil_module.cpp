@@ -707,7 +707,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             const double r2 = dx.squaredNorm();
             if (r2 >= r2max) continue;
             const double r = std::sqrt(r2);
-            const Vec<D> gW = kernel.F(r) * dx;
+            const double F = kernel.F(r);
+            const Vec<D> gW = F * dx;
             // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
             const Vec<D> dv = vi - vext_s[j];
             const double vdx = dv.dot(dx);
@@ -716,11 +717,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
               visc_i = std::max(visc_i, std::abs(mu));
               for (int a = 0; a < D; ++a)
                 for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
-              if (hg) {
-                const double F = kernel.F(r);
+              if (hg)
                 for (int a = 0; a < D; ++a)
                   for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
-              }
               dri += m_w * (vi - vs[j]).dot(gW);
             }
             if constexpr (!kF) continue;
@@ -745,7 +744,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                           contract<D>(Rw, gW) - pi_ij * gW);
             }
             if (hg) {
-              const double F = kernel.F(r);
               // The wall moves as the soil sees it (vext); its gradient is taken as i's.
               double e[D];
               soil::hourglass_residual<D>(dv.data(), Lg[i].data(), Lg[i].data(), dx.data(), e);
@@ -894,9 +892,7 @@ void SoilModule<D>::drift_first_half(double dt) {
   symplectic_predict<D>({g_.pos().data(), g_.vel().data(), nullptr, x_n_.data(), v_n_.data(),
                          nullptr, acc_.data(), nullptr, g_.size()},
                         dt);
-  rho_n_ = g_.rho();
-  stress_n_ = stress_;
-  drift_state_half(dt, true);
+  drift_state_half(g_.rho(), stress_, dt, true);
   rho_n_ = g_.rho();
   stress_n_ = stress_;
 }
@@ -911,20 +907,22 @@ void SoilModule<D>::kick_and_drift(double dt) {
                          nullptr, acc_.data(), nullptr, g_.size()},
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
-  drift_state_half(dt, false);
+  drift_state_half(rho_n_, stress_n_, dt, false);
 }
 
 template <int D>
 void SoilModule<D>::finish_step(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
-  drift_state_half(dt, true);
+  drift_state_half(rho_n_, stress_n_, dt, true);
 }
 
-// rho = rho_n_ + dt/2 Drho, sigma = stress_n_ + dt/2 Dsigma returned to the cone, with the
-// rates of the last velocity pass; the return and lambda_dot dt/2 count in eps_p where
-// `plastic_counts` (not for the provisional state of kick_and_drift).
+// rho = rho0 + dt/2 Drho, sigma = sigma0 + dt/2 Dsigma returned to the cone, with the rates of
+// the last velocity pass (rho0, sigma0: the half step's state, or the current one itself); the
+// return and lambda_dot dt/2 count in eps_p where `plastic_counts` (not for the provisional
+// state of kick_and_drift).
 template <int D>
-void SoilModule<D>::drift_state_half(double dt, bool plastic_counts) {
+void SoilModule<D>::drift_state_half(const std::vector<double>& rho0, const std::vector<Sym3>& sigma0,
+                                     double dt, bool plastic_counts) {
   const std::size_t n = g_.size();
   const double hdt = 0.5 * dt, flow_norm = model_->flow_norm();
   model_->begin_update(n);
@@ -932,8 +930,8 @@ void SoilModule<D>::drift_state_half(double dt, bool plastic_counts) {
   auto& rho = g_.rho();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    rho[i] = rho_n_[i] + hdt * drho_[i];
-    stress_[i] = add_scaled(stress_n_[i], hdt, dstress_[i]);
+    rho[i] = rho0[i] + hdt * drho_[i];
+    stress_[i] = add_scaled(sigma0[i], hdt, dstress_[i]);
     const double ret = model.admissible(i, stress_[i], eps_p_[i]);
     if (plastic_counts) eps_p_[i] += ret + lambda_dot_[i] * hdt * flow_norm;
   }

@@ -76,7 +76,8 @@ class SoilModule final : public Module<D> {
   // "dkd": the first half drift, and the kick with the positions' second half drift.
   void drift_first_half(double dt);
   void kick_and_drift(double dt);
-  void drift_state_half(double dt, bool plastic_counts);
+  void drift_state_half(const std::vector<double>& rho0, const std::vector<Sym3>& sigma0, double dt,
+                        bool plastic_counts);
   // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
   template <class K, class P>
   void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
