@@ -123,6 +123,7 @@ void Simulation<D>::each_module(Hook&& hook) {
 template <int D>
 void Simulation<D>::evaluate(bool forces) {
   double t0 = omp_get_wtime();
+  forces_pass = forces;
   if (solids_move() && (!solid_sorted_ || solid_drift_ >= solid_skin_)) sort_solids();
   each_module([&](Module<D>& m) { m.neighbours(*this); });
   double t1 = omp_get_wtime();

@@ -112,6 +112,9 @@ class Simulation {
   // "dkd": whether the modules hold the velocity-driven rates of the current state (a resumed
   // run restores them from the snapshot); otherwise the next step computes them first.
   bool dkd_rates_fresh = false;
+  // Whether the evaluation under way computes forces: false in the velocity pass of "dkd", where
+  // a module may skip what only its forces read (the soil's artificial stress and wall stress).
+  bool forces_pass = true;
   std::size_t num_particles() const;
   std::size_t num_continuum() const;
 

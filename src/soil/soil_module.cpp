@@ -16,6 +16,7 @@
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
 #include "core/sph_terms.hpp"
+#include "soil/artificial_stress.hpp"
 #include "soil/hourglass.hpp"
 #include "soil/rock_barrier.hpp"
 #include "soil/wall_shear.hpp"
@@ -40,37 +41,6 @@ Sym3 add_scaled(const Sym3& a, double k, const Sym3& b) {
   Sym3 r;
   for (int c = 0; c < 6; ++c) r.c[c] = a.c[c] + k * b.c[c];
   return r;
-}
-
-// Artificial stress of Gray, Monaghan & Swift 2001 (Bui 2008 Eq. 25-27): for each principal
-// stress in tension, R' = -eps sigma'/rho^2; rotated back to x, y(, z). Compression gets none.
-template <int D>
-Sym3 artificial_stress(const Sym3& s, double rho, double eps) {
-  Sym3 R;
-  if (eps <= 0) return R;
-  const double k = -eps / (rho * rho);
-  if constexpr (D == 2) {
-    // In-plane principal stresses; sigma_zz is a principal stress of its own in plane strain,
-    // but R acts only through the in-plane pair terms.
-    const double sxx = s.c[0], syy = s.c[1], sxy = s.c[3];
-    const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-    const double c = std::cos(theta), sn = std::sin(theta);
-    const double s1 = c * c * sxx + 2 * c * sn * sxy + sn * sn * syy;
-    const double s2 = sn * sn * sxx - 2 * c * sn * sxy + c * c * syy;
-    const double r1 = s1 > 0 ? k * s1 : 0.0, r2 = s2 > 0 ? k * s2 : 0.0;
-    R.c[0] = c * c * r1 + sn * sn * r2;
-    R.c[1] = sn * sn * r1 + c * c * r2;
-    R.c[3] = c * sn * (r1 - r2);
-  } else {
-    Eigen::Matrix3d m;
-    m << s.c[0], s.c[3], s.c[5], s.c[3], s.c[1], s.c[4], s.c[5], s.c[4], s.c[2];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m);
-    Eigen::Vector3d r = es.eigenvalues();
-    for (int a = 0; a < 3; ++a) r[a] = r[a] > 0 ? k * r[a] : 0.0;
-    const Eigen::Matrix3d Rm = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
-    R = soil::to_sym3(Rm);
-  }
-  return R;
 }
 
 // M s M with M = I - 2 n n^T (a reflection; n a unit D-vector, zero leaves s unchanged).
@@ -252,31 +222,45 @@ typename Module<D>::Figures SoilModule<D>::config_figures() const {
 }
 
 template <int D>
-void SoilModule<D>::neighbours(Simulation<D>&) {
+void SoilModule<D>::neighbours(Simulation<D>& sim) {
   grid_.update(g_);
   const std::size_t n = g_.size();
   const auto& rho = g_.rho();
   const auto& mass = g_.mass();
+  // Only the forces read the artificial stress.
+  const double art_eps = sim.forces_pass ? p_.art_eps : 0.0;
+  if (art_eps > 0) tensile_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     vol_[i] = mass[i] / rho[i];
-    art_[i] = artificial_stress<D>(stress_[i], rho[i], p_.art_eps);
+    if (art_eps > 0) {
+      art_[i] = soil::artificial_stress<D>(stress_[i], rho[i], art_eps);
+      const Sym3& R = art_[i];
+      tensile_[i] = R.c[0] != 0 || R.c[1] != 0 || R.c[2] != 0 || R.c[3] != 0 || R.c[4] != 0 || R.c[5] != 0;
+    }
   }
 }
 
 template <int D>
 void SoilModule<D>::prepare(Simulation<D>& sim) {
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
-    with_periodic(sim.periodic, [&](const auto& per) { extrapolate_walls(sim, k, per); });
+    with_periodic(sim.periodic, [&](const auto& per) {
+      // The velocity pass of "dkd" reads the walls' velocity only.
+      if (sim.forces_pass)
+        this->template extrapolate_walls<true>(sim, k, per);
+      else
+        this->template extrapolate_walls<false>(sim, k, per);
+    });
   });
 }
 
 // Adami et al. 2012, Eq. 27, for the stress tensor: sigma_w = sum_s sigma_s W / sum_s W with the
 // hydrostatic term on its isotropic part, -(g - a_w) . sum_s rho_s r_ws W / sum_s W, and the
 // no-slip velocity v~_w = 2 v_w - sum_s v_s W / sum_s W (Eq. 22). a_w: Simulation::solid_acc
-// (0 for fixed walls, the rigid-body point acceleration for rocks).
+// (0 for fixed walls, the rigid-body point acceleration for rocks). Without kStress only the
+// velocity (and the Shepard sum): what a pass without forces reads.
 template <int D>
-template <class K, class P>
+template <bool kStress, class K, class P>
 void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per) {
   ParticleSet<D>& s = sim.solids;
   const std::size_t ns = s.size();
@@ -317,9 +301,10 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         if (r2 >= r2max) continue;
         const double W = kernel.W(std::sqrt(r2));
         sw += W;
+        sv += W * v[f];
+        if constexpr (!kStress) continue;
         ss = add_scaled(ss, W, sig[f]);
         srr += (rho[f] * W) * dx;
-        sv += W * v[f];
         if (wall_shear) {
           sd += W * dx;
           sdd += W * dx * dx.transpose();
@@ -330,20 +315,23 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
     wsum[w] = sw;
     rho_s[w] = p_.rho;
     if (sw > 0) {
-      Sym3 sigw = add_scaled(Sym3{}, 1.0 / sw, ss);
-      // Pressure increase towards the wall; a_w: the solid's acceleration (0 for walls).
-      const double dp = (gravity - acc_s[w]).dot(srr) / sw;
-      for (int c = 0; c < 3; ++c) sigw.c[c] -= dp;
-      // A free-slip wall carries no shear traction: mirror the stress in the wall plane,
-      // sigma_w -> M sigma_w M with M = I - 2 n n^T, which reverses the normal-tangential
-      // components, so that they cancel in the pair sum sigma_i + sigma_w.
       // The velocity the soil sees: the extrapolated soil velocity v_s = sum v W / sum W
       // mirrored in the wall: all of it reversed relative to the wall for no-slip (Adami Eq. 22,
       // 2 v_w - v_s), only its normal part for free-slip. A mirror of each particle's own
       // velocity instead of the smooth extrapolation was unstable at free-slip walls.
+      // The wall normal comes from the shape that made the wall (gencase). A normal taken
+      // from the soil around the wall particle instead tilts near corners and the free
+      // surface, and made a geostatic column 25x less accurate (3.5 % against 0.14 %).
       const Vec<D> vs_avg = sv / sw;
-      if (noslip[mat_s[w]]) {
-        vext[w] = 2.0 * vs[w] - vs_avg;
+      const bool noslip_w = noslip[mat_s[w]];
+      vext[w] = noslip_w ? Vec<D>(2.0 * vs[w] - vs_avg)
+                         : Vec<D>(vs_avg - (2.0 * (vs_avg - vs[w]).dot(normal[w])) * normal[w]);
+      if constexpr (!kStress) continue;
+      Sym3 sigw = add_scaled(Sym3{}, 1.0 / sw, ss);
+      // Pressure increase towards the wall; a_w: the solid's acceleration (0 for walls).
+      const double dp = (gravity - acc_s[w]).dot(srr) / sw;
+      for (int c = 0; c < 3; ++c) sigw.c[c] -= dp;
+      if (noslip_w) {
         if (wall_shear) {
           const Vec<D> m = sd / sw;
           const Eigen::Matrix<double, D, D> cov = sdd / sw - m * m.transpose();
@@ -358,15 +346,14 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
           }
         }
       } else {
-        // The wall normal comes from the shape that made the wall (gencase). A normal taken
-        // from the soil around the wall particle instead tilts near corners and the free
-        // surface, and made a geostatic column 25x less accurate (3.5 % against 0.14 %).
+        // A free-slip wall carries no shear traction: mirror the stress in the wall plane,
+        // sigma_w -> M sigma_w M with M = I - 2 n n^T, which reverses the normal-tangential
+        // components, so that they cancel in the pair sum sigma_i + sigma_w.
         sigw = reflect(sigw, normal[w]);
-        vext[w] = vs_avg - (2.0 * (vs_avg - vs[w]).dot(normal[w])) * normal[w];
       }
       stress[w] = sigw;
     } else {
-      stress[w] = Sym3{};
+      if constexpr (kStress) stress[w] = Sym3{};
       vext[w] = vs[w];
     }
   }
@@ -536,6 +523,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   const double minus_alpha_cp = -alpha * cp_;  // -alpha c of Monaghan's viscosity, on c_p
   const double rho_w = p_.rho, m_w = p_.rho * std::pow(sim.dp, D), vol_w = std::pow(sim.dp, D);
   const bool art_on = p_.art_eps > 0;
+  // Whether a particle has an artificial stress (a principal stress in tension): most of a
+  // slope is in compression, and a pair with none skips the factor f_ij^n.
+  const std::uint8_t* tensile = tensile_.data();
   const bool diffuse = p_.stress_diffusion > 0;
   const double diff_coef = 2.0 * p_.stress_diffusion * h * cp_;
   // Lithostatic stress difference sigma_L(j) - sigma_L(i) = rho g (z_j - z_i) (K0 laterally):
@@ -619,7 +609,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             if (!corr) {
               double T[6];
               for (int c = 0; c < 6; ++c) T[c] = (si.c[c] + sj.c[c]) * inv_rr;
-              if (art_on) {
+              if (art_on && (tensile[i] | tensile[j])) {
                 const double fn = art_f_(r);
                 const Sym3& Rj = art[j];
                 for (int c = 0; c < 6; ++c) T[c] += fn * (Ri.c[c] + Rj.c[c]);
@@ -637,14 +627,15 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
               double gi[D], gj[D];
               corrected<D>(corr_[i], gW, gi);
               corrected<D>(corr_[j], gW, gj);
-              const double fn = art_on ? art_f_(r) : 0.0;
+              const bool art_ij = art_on && (tensile[i] | tensile[j]);
+              const double fn = art_ij ? art_f_(r) : 0.0;
               const Sym3& Rj = art[j];
               for (int a = 0; a < D; ++a) {
                 double s = 0;
                 for (int b = 0; b < D; ++b) {
                   const int q = kSymIndex[a][b];
                   s += (si.c[q] * gi[b] + sj.c[q] * gj[b]) * inv_rr;
-                  if (art_on) s += fn * (Ri.c[q] + Rj.c[q]) * gW[b];
+                  if (art_ij) s += fn * (Ri.c[q] + Rj.c[q]) * gW[b];
                 }
                 const double f = s - pi_ij * gW[a];
                 ai[a] += mj * f;
@@ -725,7 +716,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             if constexpr (!kF) continue;
             const double inv_rr = 1.0 / (rhoi * rho_w);
             Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
-            if (art_on) {
+            if (art_on && tensile[i]) {
               const double fn = art_f_(r);
               for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
             }

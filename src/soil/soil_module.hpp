@@ -66,7 +66,7 @@ class SoilModule final : public Module<D> {
 
  private:
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
-  template <class K, class P>
+  template <bool kStress, class K, class P>
   void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
   // Pass::All: one pass for every rate (symplectic); Velocity and Force: the two passes of
   // "dkd" (Module::supports_dkd).
@@ -109,6 +109,7 @@ class SoilModule final : public Module<D> {
   std::vector<double>& drho_;
   std::vector<Sym3>& dstress_;
   std::vector<Sym3>& art_;       // artificial stress R_i
+  std::vector<std::uint8_t> tensile_;  // R_i != 0, filled with art_ (after the sort)
   std::vector<double>& vol_;
   std::vector<double>& lambda_dot_;  // Bui rate form: plastic multiplier rate
   std::vector<double>& press_;   // mean pressure -tr(sigma)/3, for output and probes
