@@ -8,7 +8,10 @@ attribute replaced). Prints one Markdown table of medians, with the speed-up of 
 against the old binary, and writes it to OUT/soil_speed.md.
 
   bench/soil_speed.py --old OLD_TALUS [--new build/release/talus] [--repeat 3]
-                      [--integrators symplectic,dkd] [--threads 2] [--out out/soil_speed]
+                      [--integrators symplectic,dkd,dkd@0.4] [--threads 2] [--out out/soil_speed]
+
+A variant INTEGRATOR@CFL also sets <constants cfl> (dkd@0.4: "dkd" at CFL 0.4); without @ the
+case keeps its own CFL (0.2 for the slope, 0.4 for T-Case 1).
 
 OLD_TALUS: a binary built from the commit to compare with (git worktree add, then
 cmake --preset release there). Every run gets OMP_WAIT_POLICY=passive, so that both binaries
@@ -45,6 +48,25 @@ def with_integrator(xml, integrator):
     return xml[:start] + tag + xml[end:]
 
 
+def with_cfl(xml, cfl):
+    """The case text with <constants cfl> set to `cfl`."""
+    start = xml.index("<constants")
+    end = xml.index(">", start)
+    tag = xml[start:end]
+    i = tag.index('cfl="')
+    j = tag.index('"', i + len('cfl="'))
+    return xml[:start] + tag[:i] + f'cfl="{cfl}"' + tag[j + 1:] + xml[end:]
+
+
+def variant_case(xml, variant):
+    """The case text for a variant "INTEGRATOR" or "INTEGRATOR@CFL" (None: as it is)."""
+    if variant is None:
+        return xml
+    integrator, _, cfl = variant.partition("@")
+    xml = with_integrator(xml, integrator)
+    return with_cfl(xml, cfl) if cfl else xml
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--old", required=True, help="the binary to compare with")
@@ -61,7 +83,7 @@ def main():
         xml = open(os.path.join(ROOT, "xml_cases", name)).read()
         for v, (vlabel, exe, ig) in enumerate(variants):
             case = os.path.join(args.out, f"case{c}_v{v}.xml")
-            open(case, "w").write(xml if ig is None else with_integrator(xml, ig))
+            open(case, "w").write(variant_case(xml, ig))
             d = os.path.join(args.out, f"case{c}_v{v}")
             subprocess.run([exe, "gencase", case, d, "--force"], check=True, stdout=subprocess.DEVNULL)
             dirs[c, v] = d
