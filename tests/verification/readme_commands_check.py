@@ -28,7 +28,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 TIMEOUT_S = 180
 
 LONG = {
-    "./tools/setup.sh && ./tools/run_case.sh slope45_earth_rock": "the main job, 7-11 min",
+    "./tools/setup.sh && ./tools/run_case.sh slope45_earth_rock": "the main job, about 3 min",
     "./tools/setup.sh --tests && ./tools/test.sh": "the test suite itself",
     "./tools/run_case.sh dambreak2d": "3-6 min",
     "./tools/run_case.sh tcase1_granular_collapse": "about 5 min",
