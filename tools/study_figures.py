@@ -7,7 +7,10 @@
 writes to D (default SWEEP_OUT):
   study_results.csv  every case: scheme, angle, rocks, blending ratio, and at t = --time (or
                      the last time every case reached, if earlier) the displacement of P1 and P2
-                     (ux, uy, R = |u|, m), whether the case ran to its end;
+                     (ux, uy, R = |u|, m), whether the case ran to its end, and its cost
+                     from run.json: particles, steps, threads, wall time (s, all its
+                     segments when resumed) and particle-steps per second (empty while
+                     the case has not ended);
   fig7_p1_time.png   displacement against time at P1 for 25 and 45 deg, the three schemes (the
                      paper's Fig. 7): R solid, the horizontal ux dashed;
   fig8_r_angle.png   R at P1 and at P2 against the slope angle, the three schemes (Fig. 8);
@@ -26,6 +29,7 @@ import numpy as np
 import plot_slope
 from talus_tools import ReadError
 from talus_tools import probes as probes_csv
+from talus_tools import run_summary
 
 SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
 COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
@@ -41,6 +45,17 @@ def read_probes(path):
         return probes_csv.read(path)
     except ReadError as e:
         fail(str(e))
+
+
+def cost(run_dir):
+    """particles, steps, threads, wall_s, particle_steps_per_s of a finished run, as CSV fields
+    ("" each while run.json is missing: the run has not ended)."""
+    try:
+        s = run_summary.read(run_dir)
+    except ReadError:
+        return ",,,,"
+    return "%d,%d,%d,%.1f,%.4g" % (s["particles"]["total"], s["steps"], s["threads"], s["wall_s"],
+                                   s["particle_steps_per_s"])
 
 
 def main():
@@ -73,7 +88,8 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = ["case,scheme,angle_deg,rocks,blending_ratio,time_s,P1_ux,P1_uy,P1_R,P2_ux,P2_uy,P2_R,finished"]
+    rows = ["case,scheme,angle_deg,rocks,blending_ratio,time_s,P1_ux,P1_uy,P1_R,P2_ux,P2_uy,P2_R,finished,"
+            "particles,steps,threads,wall_s,particle_steps_per_s"]
     table = {}
     for m in meta:
         c = m["case"]
@@ -84,8 +100,9 @@ def main():
         vals = [p[f"{q}.{v}"][k] for q in ("P1", "P2") for v in ("ux", "uy", "R")]
         done = os.path.exists(os.path.join(args.sweep, c, "sweep.done"))
         table[c] = (m["scheme"], float(m["angle_deg"]), vals)
-        rows.append("%s,%s,%s,%s,%s,%.4g,%s,%d" % (c, m["scheme"], m["angle_deg"], m["rocks"], m["blending_ratio"],
-                                                   p["time"][k], ",".join("%.6g" % v for v in vals), done))
+        rows.append("%s,%s,%s,%s,%s,%.4g,%s,%d,%s" % (c, m["scheme"], m["angle_deg"], m["rocks"], m["blending_ratio"],
+                                                      p["time"][k], ",".join("%.6g" % v for v in vals), done,
+                                                      cost(os.path.join(args.sweep, c))))
     with open(os.path.join(out, "study_results.csv"), "w") as f:
         f.write("\n".join(rows) + "\n")
     print("%-7s %-3s %6s %10s %10s %10s %10s" % ("case", "", "angle", "P1 ux", "P1 R", "P2 uy", "P2 R"))

@@ -41,6 +41,12 @@ def main():
     unfinished = [x["case"] for x in rows if x["finished"] != "1"]
     if unfinished:
         problems.append("not finished: " + ", ".join(unfinished))
+    # Every finished case carries its cost from run.json.
+    no_cost = [x["case"] for x in rows
+               if not (x["wall_s"] and float(x["wall_s"]) > 0 and float(x["particle_steps_per_s"]) > 0
+                       and int(x["steps"]) > 0 and int(x["particles"]) > 0)]
+    if no_cost:
+        problems.append("no cost (wall_s, particle_steps_per_s) for: " + ", ".join(no_cost))
     for f in ("fig6_velocity.png", "fig7_p1_time.png", "fig8_r_angle.png", "geometry.png"):
         if not os.path.getsize(os.path.join(out, f)) > 10000:
             problems.append(f"{f} missing or empty")
