@@ -11,7 +11,8 @@ against the old binary, and writes it to OUT/soil_speed.md.
                       [--integrators symplectic,dkd,dkd@0.4] [--threads 2] [--out out/soil_speed]
 
 A variant INTEGRATOR@CFL also sets <constants cfl> (dkd@0.4: "dkd" at CFL 0.4); without @ the
-case keeps its own CFL (0.2 for the slope, 0.4 for T-Case 1).
+case keeps its own CFL (0.4 for both cases now). The old binary runs each case as it was before
+this work (CASES: the slope symplectic at CFL 0.2).
 
 OLD_TALUS: a binary built from the commit to compare with (git worktree add, then
 cmake --preset release there). Every run gets OMP_WAIT_POLICY=passive, so that both binaries
@@ -28,34 +29,29 @@ import sys
 from talus_tools import run_summary
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CASES = [  # label, case file in xml_cases/, simulated time (s)
-    ("45 deg slope, 188 rocks, dp 0.1 m", "slope45_earth_rock.xml", 0.5),
-    ("T-Case 1, E 0.84 MPa, dp 2 mm", "tcase1_granular_collapse_E084.xml", 0.2),
+# label, case file in xml_cases/, simulated time (s), and the variant the old binary runs: the
+# case as it was before this work (the slope ran symplectic at CFL 0.2 then; it is dkd at 0.4
+# now, which an old binary does not know).
+CASES = [
+    ("45 deg slope, 188 rocks, dp 0.1 m", "slope45_earth_rock.xml", 0.5, "symplectic@0.2"),
+    ("T-Case 1, E 0.84 MPa, dp 2 mm", "tcase1_granular_collapse_E084.xml", 0.2, "symplectic"),
 ]
 
 
-def with_integrator(xml, integrator):
-    """The case text with <execution integrator> set (added where the case leaves it out)."""
-    start = xml.index("<execution")
+def with_attribute(xml, element, name, value):
+    """The case text with attribute `name` of the first <element> set to `value` (added where
+    the element leaves it out)."""
+    start = xml.index("<" + element)
     end = xml.index(">", start)
     tag = xml[start:end]
-    if 'integrator="' in tag:
-        i = tag.index('integrator="')
-        j = tag.index('"', i + len('integrator="'))
-        tag = tag[:i] + f'integrator="{integrator}"' + tag[j + 1:]
+    key = f'{name}="'
+    if key in tag:
+        i = tag.index(key)
+        j = tag.index('"', i + len(key))
+        tag = tag[:i] + f'{name}="{value}"' + tag[j + 1:]
     else:
-        tag = tag.rstrip("/").rstrip() + f' integrator="{integrator}"' + ("/" if tag.endswith("/") else "")
+        tag = tag.rstrip("/").rstrip() + f' {name}="{value}"' + ("/" if tag.endswith("/") else "")
     return xml[:start] + tag + xml[end:]
-
-
-def with_cfl(xml, cfl):
-    """The case text with <constants cfl> set to `cfl`."""
-    start = xml.index("<constants")
-    end = xml.index(">", start)
-    tag = xml[start:end]
-    i = tag.index('cfl="')
-    j = tag.index('"', i + len('cfl="'))
-    return xml[:start] + tag[:i] + f'cfl="{cfl}"' + tag[j + 1:] + xml[end:]
 
 
 def variant_case(xml, variant):
@@ -63,8 +59,8 @@ def variant_case(xml, variant):
     if variant is None:
         return xml
     integrator, _, cfl = variant.partition("@")
-    xml = with_integrator(xml, integrator)
-    return with_cfl(xml, cfl) if cfl else xml
+    xml = with_attribute(xml, "execution", "integrator", integrator)
+    return with_attribute(xml, "constants", "cfl", cfl) if cfl else xml
 
 
 def main():
@@ -79,11 +75,11 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     variants = [("old", args.old, None)] + [(f"new, {ig}", args.new, ig) for ig in args.integrators.split(",")]
     dirs = {}
-    for c, (label, name, _) in enumerate(CASES):
+    for c, (label, name, _, before) in enumerate(CASES):
         xml = open(os.path.join(ROOT, "xml_cases", name)).read()
         for v, (vlabel, exe, ig) in enumerate(variants):
             case = os.path.join(args.out, f"case{c}_v{v}.xml")
-            open(case, "w").write(variant_case(xml, ig))
+            open(case, "w").write(variant_case(xml, before if v == 0 else ig))
             d = os.path.join(args.out, f"case{c}_v{v}")
             subprocess.run([exe, "gencase", case, d, "--force"], check=True, stdout=subprocess.DEVNULL)
             dirs[c, v] = d
@@ -92,7 +88,7 @@ def main():
     walls = {}
     steps = {}
     for rep in range(args.repeat):
-        for c, (label, _, tmax) in enumerate(CASES):
+        for c, (label, _, tmax, _) in enumerate(CASES):
             for v, (vlabel, exe, _) in enumerate(variants):
                 d = dirs[c, v]
                 rc = subprocess.run([exe, "run", d, "--quiet", "--threads", str(args.threads), "--tmax", str(tmax)],
@@ -105,7 +101,7 @@ def main():
                 print(f"soil_speed: repeat {rep + 1}: {label}, {vlabel}: {s['wall_s']:.2f} s", flush=True)
     rows = ["| case | variant | particles | steps | wall (s), median | single runs (s) | "
             "ns / particle-step | speed-up against old |", "|---|---|---|---|---|---|---|---|"]
-    for c, (label, _, tmax) in enumerate(CASES):
+    for c, (label, _, tmax, _) in enumerate(CASES):
         base = statistics.median(walls[c, 0])
         for v, (vlabel, _, _) in enumerate(variants):
             w = statistics.median(walls[c, v])
