@@ -333,8 +333,10 @@ void restore_snapshot(Simulation<D>& sim, const SnapshotData& snap, const std::s
     m->restore_state(sim, fields);
   }
   sim.reset_solid_grid();
-  // "dkd": the modules restored the rates of the snapshot's state with it.
-  sim.dkd_rates_fresh = true;
+  // "dkd": the modules restored the rates of the snapshot's state with it, except in the
+  // snapshot written before the first step, which precedes any evaluation (its rates are
+  // zero): from there the step computes them first, as the uninterrupted run did.
+  sim.dkd_rates_fresh = sim.step > 0;
 }
 
 std::vector<std::string> list_snapshots(const std::string& outdir) {

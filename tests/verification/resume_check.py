@@ -3,7 +3,8 @@
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
 and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;
-DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up.
+DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up. The
+"dkd" case is also resumed from its first snapshot, written before any step.
 
   resume_check.py TALUS_EXE [--seed N] [--cases dem,dem_dkd]
 """
@@ -11,6 +12,7 @@ import argparse
 import glob
 import os
 import random
+import shutil
 import signal
 import subprocess
 import sys
@@ -49,6 +51,9 @@ CASES = {
     "dem_dkd": ("rockfall_dem.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.5"',
                                      'tout="0.05"/>': 'tout="0.05" integrator="dkd"/>'}),
 }
+# Cases also resumed from their first snapshot, which precedes any step: with "dkd" the rates
+# stored there were never computed, and the step must compute them first.
+FROM_FIRST = ("dem_dkd",)
 # Datasets compared in every snapshot, by case: group/field.
 FIELDS = {
     "fluid": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "id")],
@@ -150,7 +155,24 @@ def main():
               f"(seed {seed}), {snaps_at_kill} snapshot(s) on disk, resumed: "
               + ("identical" if not problems else "; ".join(problems)))
         failed += bool(problems)
+        if name in FROM_FIRST:
+            failed += resume_from_first(args, name, ref, work)
     sys.exit(1 if failed else 0)
+
+
+def resume_from_first(args, name, ref, work):
+    """A kill between the first snapshot (t = 0, written before any step) and the second: the
+    finished run's directory with only parts/part_0000.h5 left must resume to the same end."""
+    got = os.path.join(work, name + "_first")
+    shutil.copytree(ref, got)
+    for f in snapshots.paths(got)[1:]:
+        os.remove(f)
+    r = subprocess.run([args.talus, "run", got, "--resume", "--threads", args.threads, "--quiet"])
+    problems = [] if r.returncode == 0 else [f"--resume exited with {r.returncode}"]
+    problems += compare(name, ref, got)
+    print(f"{name}: resumed from the first snapshot (t = 0): "
+          + ("identical" if not problems else "; ".join(problems)))
+    return bool(problems)
 
 
 if __name__ == "__main__":
