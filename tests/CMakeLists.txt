@@ -48,8 +48,9 @@ talus_gtest(verification_tests verification
 if("soil" IN_LIST TALUS_MODULES)
   # talus fos on soil cases: Griffiths & Lane (1999) Example 1 and two 45 deg slopes, the CLI.
   # Loads on walls from a soil column and a water tank.
+  # Several soil materials: a two-layer geostatic column; identical materials move as one.
   target_sources(verification_tests PRIVATE verification/test_slope_stability.cpp
-                 verification/test_wall_force.cpp)
+                 verification/test_wall_force.cpp verification/test_layered_soil.cpp)
 endif()
 if("soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
   # Rocks as rigid bodies in soil and fluid: free flight, momentum, rest, burial, impact.

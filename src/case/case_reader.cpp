@@ -442,6 +442,15 @@ CaseDef parse(const tinyxml2::XMLDocument& doc, CaseDef cd) {
                   md.module + "), which supports \"symplectic\" only");
       }
   }
+  // Settings that the materials of one type must share (several <soil>, say).
+  for (const auto& tag : Registry::instance().material_tags()) {
+    const MaterialType* type = Registry::instance().material(tag);
+    if (!type->check_set) continue;
+    std::vector<XmlElem> elems;
+    for (const auto& md : cd.materials)
+      if (md.tag == tag) elems.push_back(md.xml());
+    if (!elems.empty()) type->check_set(elems, cd.constants, cd.execution.integrator);
+  }
   if (auto p = root.child("probes")) read_probes(*p, cd);
   if (auto o = root.child("output")) read_output(*o, cd.execution);
   if (auto m = root.child("motion")) read_motion(*m, cd);

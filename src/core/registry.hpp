@@ -14,6 +14,12 @@
 
 namespace talus {
 
+// A soil material's Mohr-Coulomb strength, for a limit-equilibrium analysis (talus fos): c
+// (Pa), phi (rad), the density rho (kg/m^3) and the case's own strength reduction srf.
+struct MaterialStrength {
+  double c = 0, phi = 0, rho = 0, srf = 1;
+};
+
 struct MaterialType {
   std::string tag;     // element name inside <materials>
   std::string module;  // module that owns particles of this material; empty for core solids
@@ -26,6 +32,11 @@ struct MaterialType {
   // Solids only: each geometry fill of the material is a rigid body that `module` moves (rocks);
   // the generator gives its particles a body index and the body its mass properties.
   bool rigid_body = false;
+  // A soil: its strength from the element (validated as parse does); empty for the others.
+  std::function<MaterialStrength(const XmlElem&, const Constants&)> strength;
+  // Checks across all materials of this type in one case (settings they must share), given
+  // the case's integrator; fails on the offending element. Empty: none.
+  std::function<void(const std::vector<XmlElem>&, const Constants&, const std::string& integrator)> check_set;
 };
 
 struct ModuleType {

@@ -17,7 +17,8 @@ void register_core_materials(Registry& r) {
   r.add(MaterialType{"wall", "", MaterialKind::Solid, [](const XmlElem& e, const Constants&) {
                        parse_wall(e);
                        return 0.0;
-                     }});
+                     },
+                     false, false, {}, {}});
 }
 
 }  // namespace talus

@@ -366,7 +366,7 @@ template class WcsphModule<3>;
 void register_fluid(Registry& r) {
   r.add(MaterialType{"fluid", "fluid/wcsph", MaterialKind::Continuum,
                      [](const XmlElem& e, const Constants& c) { return parse_fluid(e, c).rho0; },
-                     true});
+                     true, false, {}, {}});
   r.add(ModuleType{"fluid/wcsph", [] { return std::make_unique<WcsphModule<2>>(); },
                    [] { return std::make_unique<WcsphModule<3>>(); }});
 }

@@ -586,7 +586,8 @@ template class BodiesModule<3>;
 
 void register_rigid(Registry& r) {
   MaterialType rock{"rock", "rigid/bodies", MaterialKind::Solid,
-                    [](const XmlElem& e, const Constants& c) { return parse_rock(e, c).rho; }};
+                    [](const XmlElem& e, const Constants& c) { return parse_rock(e, c).rho; },
+                    false, false, {}, {}};
   rock.rigid_body = true;
   r.add(rock);
   r.add(ModuleType{"rigid/bodies", [] { return std::make_unique<BodiesModule<2>>(); },

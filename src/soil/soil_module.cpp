@@ -61,11 +61,49 @@ void corrected(const std::array<double, D * D>& C, const G& g, Out& out) {
   }
 }
 
+// The checks across the <soil> materials of one case (`where`: their elements, `ps`: their
+// parameters): gencase and the run's setup both make them. Settings of the whole run (strength
+// reduction, the gradient correction, the artificial-stress exponent) must agree; stress
+// diffusion and the equilibrium wall stress are written for one material; mu(I) keeps each
+// particle's cone from the last rate pass, which a snapshot does not hold, so a resumed dkd run
+// would start from the static cone.
+void check_soil_set(const std::vector<XmlElem>& where, const std::vector<SoilParams>& ps, bool dkd) {
+  if (ps.size() > 255) where[255].fail("at most 255 <soil> materials per case");
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    if (dkd && ps[k].model->name() == "mu-i") where[k].fail("model=\"mu-i\" needs integrator=\"symplectic\"");
+  const SoilParams& a = ps[0];
+  for (std::size_t k = 1; k < ps.size(); ++k) {
+    const SoilParams& b = ps[k];
+    auto same = [&](bool eq, const char* attr, const char* why) {
+      if (!eq)
+        where[k].fail(std::string("attribute '") + attr + "' differs from soil '" + a.name +
+                      "': it must be the same in every <soil> of the case (" + why + ")");
+    };
+    const char* srf_why = "strength reduction weakens the whole soil by one factor";
+    same(b.srf == a.srf, "srf", srf_why);
+    same(b.srf_from == a.srf_from, "srf_from", srf_why);
+    same(b.srf_ramp == a.srf_ramp, "srf_ramp", srf_why);
+    same(b.gradient_correction == a.gradient_correction, "gradient_correction",
+         "the correction acts on pairs of any two materials");
+    same(b.art_n == a.art_n, "art_stress_n", "the pair factor f_ij^n is tabulated once");
+  }
+  if (ps.size() > 1)
+    for (std::size_t k = 0; k < ps.size(); ++k) {
+      if (ps[k].stress_diffusion > 0)
+        where[k].fail("attribute 'stress_diffusion': written for a case with one soil material "
+                      "(its lithostatic part assumes one density and K0)");
+      if (ps[k].wall_shear)
+        where[k].fail("wall_shear=\"equilibrium\": written for a case with one soil material "
+                      "(its limit is one cone)");
+    }
+}
+
 }  // namespace
 
 template <int D>
 SoilModule<D>::SoilModule()
-    : stress_(g_.template add<Sym3>("stress", true)),
+    : lmat_(g_.template add<std::uint8_t>("soil_mat", true)),
+      stress_(g_.template add<Sym3>("stress", true)),
       eps_p_(g_.template add<double>("eps_p", true)),
       pos0_(g_.template add<Vec<D>>("pos0", true)),
       x_n_(g_.template add<Vec<D>>("pos_n", true)),
@@ -83,19 +121,70 @@ SoilModule<D>::SoilModule()
       dt_i_(g_.template add<double>("dt_stable", false)),
       gradv_(g_.template add<std::array<double, D * D>>("grad_v", true)) {}
 
+// Each <soil> of the case is a material with its own parameters and model (check_soil_set:
+// what they must share).
+template <int D>
+void SoilModule<D>::setup_materials(Simulation<D>& sim) {
+  mats_.clear();
+  local_of_mat_.assign(sim.materials.size(), 0);
+  std::vector<XmlElem> where;
+  std::vector<SoilParams> ps;
+  for (std::size_t m = 0; m < sim.materials.size(); ++m) {
+    if (sim.materials[m].module != name()) continue;
+    where.push_back(sim.materials[m].xml());
+    ps.push_back(parse_soil(where.back(), sim.constants));
+    local_of_mat_[m] = static_cast<std::uint8_t>(std::min<std::size_t>(ps.size() - 1, 255));
+  }
+  if (ps.empty()) throw InputError("soil/drucker-prager: no <soil> material in the case");
+  check_soil_set(where, ps, sim.exec.integrator == "dkd");
+  for (auto& p : ps) {
+    Material mt;
+    mt.p = std::move(p);
+    mt.model = mt.p.model.get();
+    mt.cp = mt.p.p_wave_speed();
+    // Bui & Fukagawa: damping force -c_d v with c_d = xi sqrt(E / (rho h^2)).
+    mt.c_damp = mt.p.damping * std::sqrt(mt.p.E / (mt.p.rho * sim.h * sim.h));
+    mats_.push_back(std::move(mt));
+  }
+  multi_ = mats_.size() > 1;
+  const SoilParams& a = mats_[0].p;
+  p_ = a;
+  cp_ = 0;
+  hg_any_ = art_any_ = false;
+  hg_nu_max_ = 0;
+  for (const auto& m : mats_) {
+    cp_ = std::max(cp_, m.cp);
+    hg_any_ = hg_any_ || m.p.hourglass > 0;
+    art_any_ = art_any_ || m.p.art_eps > 0;
+    hg_nu_max_ = std::max(hg_nu_max_, m.p.hourglass * m.cp * sim.h);
+  }
+  // A pair of two materials takes the mean of their coefficients; a pair within one material
+  // its own, computed as the single-material loop does.
+  const std::size_t nm = mats_.size();
+  pair_mix_.assign(nm * nm, PairMix{});
+  for (std::size_t i = 0; i < nm; ++i)
+    for (std::size_t j = 0; j < nm; ++j) {
+      auto own = [&](std::size_t k) {
+        const Material& m = mats_[k];
+        return PairMix{-m.p.visco * m.cp, m.p.visco_beta, m.p.hourglass * m.cp * sim.h};
+      };
+      const PairMix pi = own(i), pj = own(j);
+      pair_mix_[i * nm + j] =
+          i == j ? pi
+                 : PairMix{0.5 * (pi.minus_alpha_cp + pj.minus_alpha_cp), 0.5 * (pi.beta + pj.beta),
+                           0.5 * (pi.hg_nu + pj.hg_nu)};
+    }
+}
+
 template <int D>
 void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
-  int mat = -1;
-  for (std::size_t m = 0; m < sim.materials.size(); ++m)
-    if (sim.materials[m].module == name()) mat = static_cast<int>(m);
-  if (mat < 0) throw InputError("soil/drucker-prager: no <soil> material in the case");
-  p_ = parse_soil(sim.materials[mat].xml(), sim.constants);
-  model_ = p_.model.get();
+  setup_materials(sim);
+  const auto& mat = g_.mat();
+  for (std::size_t i = 0; i < g_.size(); ++i) lmat_[i] = local_of_mat_[mat[i]];
   // The geostatic start is checked against the strength at t = 0.
   srf_now_ = 0;
   select_strength(0.0);
   el_ = p_.moduli();
-  cp_ = p_.p_wave_speed();
   // Default artificial-stress exponent n = W(0)/W(dp) (Bui 2008: 2.55 for the cubic spline at
   // h = 1.2 dp).
   if (sim.constants.kernel == KernelKind::CubicSpline) {
@@ -112,16 +201,15 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
   gravity_zero_ = sim.gravity.norm() == 0;
   h_ = sim.h;
   dkd_ = sim.exec.integrator == "dkd";
-  // The mu(I) model keeps each particle's cone from the last rate pass, which a snapshot does
-  // not hold: a resumed dkd run would start from the static cone.
-  if (dkd_ && model_->name() == "mu-i")
-    throw InputError("soil '" + p_.name + "': model=\"mu-i\" needs integrator=\"symplectic\"");
   if (fresh) {
     pos0_ = g_.pos();
     std::fill(eps_p_.begin(), eps_p_.end(), 0.0);
     for (auto& m : gradv_) m.fill(0.0);
     std::fill(stress_.begin(), stress_.end(), Sym3{});
-    if (p_.k0_mode != K0Mode::None) set_geostatic_stress(sim);
+    if (multi_)
+      set_layered_geostatic_stress(sim);
+    else if (p_.k0_mode != K0Mode::None)
+      set_geostatic_stress(sim);
   }
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
 }
@@ -159,50 +247,103 @@ void SoilModule<D>::set_geostatic_stress(const Simulation<D>& sim) {
   }
 }
 
+// Several materials: the same state, with the vertical stress the weight of the layers above,
+// sigma_v = sum_k rho_k g_v t_k over the lattice column (t_k the thickness of each material's
+// run of particles, the interface midway between the last particle of one material and the
+// first of the next), and sigma_h = K0 sigma_v with the particle's own K0. A material with
+// k0="none" starts unstressed but still loads the layers below it.
+template <int D>
+void SoilModule<D>::set_layered_geostatic_stress(const Simulation<D>& sim) {
+  if (sim.gravity.norm() == 0) return;
+  const auto& x = g_.pos();
+  auto column = [&](const Vec<D>& xi) {
+    long key = static_cast<long>(std::floor(xi[0] / sim.dp));
+    if constexpr (D == 3) key = key * 2000003L + static_cast<long>(std::floor(xi[1] / sim.dp));
+    return key;
+  };
+  std::map<long, std::vector<std::uint32_t>> columns;
+  for (std::size_t i = 0; i < x.size(); ++i) columns[column(x[i])].push_back(static_cast<std::uint32_t>(i));
+  outside_cone_at_start_ = 0;
+  for (auto& [key, idx] : columns) {
+    std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return x[a][D - 1] > x[b][D - 1]; });
+    Vec<D> above = Vec<D>::Zero();  // sum over the layers above of rho_k g t_k
+    double z_top = x[idx[0]][D - 1] + 0.5 * sim.dp;
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const std::size_t i = idx[k];
+      if (k > 0 && lmat_[i] != lmat_[idx[k - 1]]) {
+        const double z_if = 0.5 * (x[idx[k - 1]][D - 1] + x[i][D - 1]);
+        above += (mat_of(idx[k - 1]).p.rho * (z_top - z_if)) * sim.gravity;
+        z_top = z_if;
+      }
+      const Material& m = mat_of(i);
+      if (m.p.k0_mode == K0Mode::None) continue;
+      const Vec<D> w = above + (m.p.rho * (z_top - x[i][D - 1])) * sim.gravity;
+      const double sv = w[D - 1], sh = m.p.k0 * sv;
+      Sym3 s{{sh, sh, sh, 0, 0, 0}};
+      s.c[D - 1] = sv;
+      for (int a = 0; a < D - 1; ++a) s.c[kSymIndex[a][D - 1]] = w[a];
+      stress_[i] = s;
+      if (soil::yield_f(s, m.cone) > 1e-12 * (m.cone.k_c + std::abs(s.trace()))) ++outside_cone_at_start_;
+    }
+  }
+}
+
 template <int D>
 void SoilModule<D>::log_config(std::ostream& os) const {
-  os << "soil/drucker-prager material '" << p_.name << "'\n"
-     << "  rho = " << p_.rho << " kg/m^3, E = " << p_.E << " Pa, nu = " << p_.nu
-     << " (K = " << el_.K << " Pa, G = " << el_.G << " Pa, P-wave speed " << cp_ << " m/s)\n"
-     << "  c = " << p_.c << " Pa, phi = " << p_.phi * 180 / kPi << " deg, psi = "
-     << p_.psi * 180 / kPi << " deg\n";
-  model_->log_config(os);
-  os << "  artificial viscosity alpha = " << p_.visco << ", beta = " << p_.visco_beta
+  // One block per material, each complete (the settings every material shares repeat).
+  for (const Material& m : mats_) log_material(os, m);
+  if (multi_)
+    os << "soil: " << mats_.size() << " materials; the geostatic start sums the weight of the layers "
+       << "above each particle,\n  and a pair of two materials takes the mean of their viscosity "
+       << "and hourglass coefficients\n";
+}
+
+template <int D>
+void SoilModule<D>::log_material(std::ostream& os, const Material& m) const {
+  const SoilParams& p = m.p;
+  const soil::ElasticModuli el = p.moduli();
+  os << "soil/drucker-prager material '" << p.name << "'\n"
+     << "  rho = " << p.rho << " kg/m^3, E = " << p.E << " Pa, nu = " << p.nu
+     << " (K = " << el.K << " Pa, G = " << el.G << " Pa, P-wave speed " << m.cp << " m/s)\n"
+     << "  c = " << p.c << " Pa, phi = " << p.phi * 180 / kPi << " deg, psi = "
+     << p.psi * 180 / kPi << " deg\n";
+  m.model->log_config(os);
+  os << "  artificial viscosity alpha = " << p.visco << ", beta = " << p.visco_beta
      << " (on the P-wave speed)\n"
-     << "  artificial stress eps = " << p_.art_eps << ", n = " << art_n_
-     << (p_.art_n > 0 ? "" : " (W(0)/W(dp))") << "\n"
+     << "  artificial stress eps = " << p.art_eps << ", n = " << art_n_
+     << (p.art_n > 0 ? "" : " (W(0)/W(dp))") << "\n"
      << "  gradient correction = "
-     << (p_.gradient_correction ? "bonet-lok (the stress terms of the momentum equation)" : "none")
+     << (p.gradient_correction ? "bonet-lok (the stress terms of the momentum equation)" : "none")
      << "\n"
-     << "  hourglass control = " << p_.hourglass
-     << (p_.hourglass > 0 ? " (nu = hourglass c_p h = " + std::to_string(p_.hourglass * cp_ * h_) +
+     << "  hourglass control = " << p.hourglass
+     << (p.hourglass > 0 ? " (nu = hourglass c_p h = " + std::to_string(p.hourglass * m.cp * h_) +
                                 " m^2/s on the pair velocity that L does not explain)"
                           : std::string(" (off)"))
      << "\n"
      << "  wall stress = "
-     << (p_.wall_shear ? "equilibrium (Adami's isotropic term and the shear traction along no-slip walls)"
+     << (p.wall_shear ? "equilibrium (Adami's isotropic term and the shear traction along no-slip walls)"
                        : "adami (the isotropic hydrostatic term)")
      << "\n"
-     << "  stress diffusion zeta = " << p_.stress_diffusion
-     << (p_.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p_.k0) + ")" : " (off)")
+     << "  stress diffusion zeta = " << p.stress_diffusion
+     << (p.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p.k0) + ")" : " (off)")
      << "\n"
      << "  initial stress = "
-     << (p_.k0_mode == K0Mode::None || gravity_zero_ ? std::string("zero")
-                                    : "geostatic, K0 = " + std::to_string(p_.k0) +
-                                          (p_.k0_mode == K0Mode::Jaky ? " (Jaky, 1 - sin phi)" : ""))
+     << (p.k0_mode == K0Mode::None || gravity_zero_ ? std::string("zero")
+                                    : "geostatic, K0 = " + std::to_string(p.k0) +
+                                          (p.k0_mode == K0Mode::Jaky ? " (Jaky, 1 - sin phi)" : ""))
      << "; particles outside the cone at t = 0: " << outside_cone_at_start_ << "\n"
-     << "  velocity damping xi = " << p_.damping
-     << (p_.damping > 0 ? " until t = " + std::to_string(p_.damping_until) + " s" : " (off)") << "\n"
-     << "  strength reduction SRF = " << p_.srf;
-  if (p_.srf < 1)
+     << "  velocity damping xi = " << p.damping
+     << (p.damping > 0 ? " until t = " + std::to_string(p.damping_until) + " s" : " (off)") << "\n"
+     << "  strength reduction SRF = " << p.srf;
+  if (p.srf < 1)
     os << " from t = 0";
-  else if (p_.srf > 1)
-    os << " from t = " << p_.srf_from << " s";
-  if (p_.srf != 1)
-    os << ": c = " << p_.c / p_.srf << " Pa, phi = "
-       << std::atan(std::tan(p_.phi) / p_.srf) * 180 / kPi << " deg, k_c = "
-       << p_.dp_reduced(p_.srf).k_c << " Pa, alpha_phi = " << p_.dp_reduced(p_.srf).alpha_phi
-       << (p_.srf > 1 && p_.srf_ramp > 0 ? ", reached over " + std::to_string(p_.srf_ramp) + " s" : "");
+  else if (p.srf > 1)
+    os << " from t = " << p.srf_from << " s";
+  if (p.srf != 1)
+    os << ": c = " << p.c / p.srf << " Pa, phi = "
+       << std::atan(std::tan(p.phi) / p.srf) * 180 / kPi << " deg, k_c = "
+       << p.dp_reduced(p.srf).k_c << " Pa, alpha_phi = " << p.dp_reduced(p.srf).alpha_phi
+       << (p.srf > 1 && p.srf_ramp > 0 ? ", reached over " + std::to_string(p.srf_ramp) + " s" : "");
   os << "\n"
      << "  walls: stress and velocity extrapolated from the soil (Adami et al. 2012 on sigma),\n"
      << "         the stress mirrored in free-slip walls (no shear traction);\n"
@@ -210,15 +351,25 @@ void SoilModule<D>::log_config(std::ostream& os) const {
      << "         soil velocity mirrored in it: all of it (no-slip) or its normal part (free-slip)\n";
 }
 
+// The first material's figures under their plain names, every other's prefixed with its
+// name and a dot ("crust.phi_deg").
 template <int D>
 typename Module<D>::Figures SoilModule<D>::config_figures() const {
-  const auto& cone = model_->cone();
-  return {{"rho_kg_m3", p_.rho},  {"E_Pa", p_.E},
-          {"nu", p_.nu},          {"c_Pa", p_.c},
-          {"phi_deg", p_.phi * 180 / kPi},  {"psi_deg", p_.psi * 180 / kPi},
-          {"alpha_phi", cone.alpha_phi},    {"k_c_Pa", cone.k_c},
-          {"alpha_psi", cone.alpha_psi},    {"p_wave_speed_m_s", cp_},
-          {"visco_alpha", p_.visco},        {"hourglass", p_.hourglass}};
+  typename Module<D>::Figures f;
+  for (std::size_t k = 0; k < mats_.size(); ++k) {
+    const SoilParams& p = mats_[k].p;
+    const auto& cone = mats_[k].model->cone();
+    const std::string pre = k == 0 ? "" : p.name + ".";
+    const typename Module<D>::Figures one{
+        {"rho_kg_m3", p.rho},  {"E_Pa", p.E},
+        {"nu", p.nu},          {"c_Pa", p.c},
+        {"phi_deg", p.phi * 180 / kPi},  {"psi_deg", p.psi * 180 / kPi},
+        {"alpha_phi", cone.alpha_phi},    {"k_c_Pa", cone.k_c},
+        {"alpha_psi", cone.alpha_psi},    {"p_wave_speed_m_s", mats_[k].cp},
+        {"visco_alpha", p.visco},        {"hourglass", p.hourglass}};
+    for (const auto& [key, v] : one) f[pre + key] = v;
+  }
+  return f;
 }
 
 template <int D>
@@ -228,13 +379,13 @@ void SoilModule<D>::neighbours(Simulation<D>& sim) {
   const auto& rho = g_.rho();
   const auto& mass = g_.mass();
   // Only the forces read the artificial stress.
-  const double art_eps = sim.forces_pass ? p_.art_eps : 0.0;
-  if (art_eps > 0) tensile_.resize(n);
+  const bool art = sim.forces_pass && art_any_;
+  if (art) tensile_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     vol_[i] = mass[i] / rho[i];
-    if (art_eps > 0) {
-      art_[i] = soil::artificial_stress<D>(stress_[i], rho[i], art_eps);
+    if (art) {
+      art_[i] = soil::artificial_stress<D>(stress_[i], rho[i], mat_of(i).p.art_eps);
       const Sym3& R = art_[i];
       tensile_[i] = R.c[0] != 0 || R.c[1] != 0 || R.c[2] != 0 || R.c[3] != 0 || R.c[4] != 0 || R.c[5] != 0;
     }
@@ -281,6 +432,9 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
   const bool wall_shear = p_.wall_shear;
+  // Several materials: the wall's density is the soil's around it, sum rho0 W / sum W.
+  const bool multi = multi_;
+  const std::uint8_t* lm = lmat_.data();
   // The fit along the wall needs its offsets to spread by at least 0.2 h (a kernel holds
   // about h / dp particles each side of the wall particle along it).
   const double min_var = 0.04 * sim.h * sim.h;
@@ -290,6 +444,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
     double sw = 0;
     Sym3 ss;
     Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero(), sd = Vec<D>::Zero();
+    double srho = 0;
     // The moments of the stress fit along the wall (soil/wall_shear.hpp), when it is on.
     Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
     std::array<Vec<D>, 6> ssd;
@@ -302,6 +457,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         const double W = kernel.W(std::sqrt(r2));
         sw += W;
         sv += W * v[f];
+        if (multi) srho += W * mats_[lm[f]].p.rho;
         if constexpr (!kStress) continue;
         ss = add_scaled(ss, W, sig[f]);
         srr += (rho[f] * W) * dx;
@@ -313,7 +469,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       }
     });
     wsum[w] = sw;
-    rho_s[w] = p_.rho;
+    rho_s[w] = multi && sw > 0 ? srho / sw : p_.rho;
     if (sw > 0) {
       // The velocity the soil sees: the extrapolated soil velocity v_s = sum v W / sum W
       // mirrored in the wall: all of it reversed relative to the wall for no-slip (Adami Eq. 22,
@@ -366,9 +522,9 @@ void SoilModule<D>::rates(Simulation<D>& sim) {
     with_periodic(sim.periodic, [&](const auto& per) {
       if (p_.gradient_correction) correction_with(sim, k, per);
       if (dkd_)
-        this->template rates_with<Pass::Force>(sim, k, per);
+        this->template rates_pass<Pass::Force>(sim, k, per);
       else
-        this->template rates_with<Pass::All>(sim, k, per);
+        this->template rates_pass<Pass::All>(sim, k, per);
     });
   });
 }
@@ -378,7 +534,7 @@ void SoilModule<D>::velocity_rates(Simulation<D>& sim) {
   select_strength(sim.time);
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
     with_periodic(sim.periodic,
-                  [&](const auto& per) { this->template rates_with<Pass::Velocity>(sim, k, per); });
+                  [&](const auto& per) { this->template rates_pass<Pass::Velocity>(sim, k, per); });
   });
 }
 
@@ -494,7 +650,7 @@ typename SoilModule<D>::Mat SoilModule<D>::renormalised_gradient(const Eigen::Ma
 }
 
 template <int D>
-template <typename SoilModule<D>::Pass kPass, class K, class P>
+template <typename SoilModule<D>::Pass kPass, bool kMulti, class K, class P>
 void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
   // kV: the rates the velocity drives (density rate, velocity gradient, stress rate, dt);
   // kF: the accelerations and the solids' reactions. The symplectic scheme computes both in
@@ -519,10 +675,15 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   const double r2max = kernel.support() * kernel.support();
   const double eta2 = 0.01 * h * h;
   const bool corr = p_.gradient_correction;
-  const double alpha = p_.visco, beta = p_.visco_beta;
-  const double minus_alpha_cp = -alpha * cp_;  // -alpha c of Monaghan's viscosity, on c_p
+  // One material: its coefficients; several: per pair from pair_mix_ (kMulti).
+  const std::size_t nm = mats_.size();
+  const PairMix* mix = pair_mix_.data();
+  const std::uint8_t* lm = lmat_.data();
+  const double beta = mix[0].beta;
+  const double minus_alpha_cp = mix[0].minus_alpha_cp;  // -alpha c of Monaghan's viscosity, on c_p
+  // The walls take the density of the soil particle they face.
   const double rho_w = p_.rho, m_w = p_.rho * std::pow(sim.dp, D), vol_w = std::pow(sim.dp, D);
-  const bool art_on = p_.art_eps > 0;
+  const bool art_on = art_any_;
   // Whether a particle has an artificial stress (a principal stress in tension): most of a
   // slope is in compression, and a pair with none skips the factor f_ij^n.
   const std::uint8_t* tensile = tensile_.data();
@@ -531,9 +692,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   // Lithostatic stress difference sigma_L(j) - sigma_L(i) = rho g (z_j - z_i) (K0 laterally):
   // removed from the diffused difference (Feng et al. 2021) so that a geostatic state is steady.
   const double gmag = sim.gravity.norm();
-  const bool hg = p_.hourglass > 0;
+  const bool hg = hg_any_;
   const double cfl = sim.constants.cfl;
-  const double hg_nu = p_.hourglass * cp_ * h;
+  const double hg_nu = mix[0].hg_nu;
   const std::array<double, D * D>* Lg = gradv_.data();
   constexpr int S = 2 + D * D;  // per particle: drho, max |mu|, L (row-major)
 
@@ -567,6 +728,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
         const Vec<D> xi = x[i], vi = v[i];
         const double rhoi = rho[i], mi = mass[i], voli = vol[i];
         const Sym3 si = sig[i], Ri = art[i];
+        const PairMix* mix_i = kMulti ? mix + lm[i] * nm : mix;
+        const double rho_wi = kMulti ? mats_[lm[i]].p.rho : rho_w;
+        const double m_wi = kMulti ? rho_wi * vol_w : m_w;
         Vec<D> ai = Vec<D>::Zero();
         double dri = 0, visc_i = kV ? Sc[S * i + 1] : 0.0;
         double Li[D * D] = {};
@@ -597,7 +761,10 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           // pass it belongs to.
           const double rhoj = rho[j], mj = mass[j];
           const double mu = monaghan_mu(h, vdx, r2, eta2);
-          const double pi_ij = kF ? monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj) : 0.0;
+          const double pi_ij =
+              kF ? (kMulti ? monaghan_pi(vdx, mu, mix_i[lm[j]].minus_alpha_cp, mix_i[lm[j]].beta, rhoi, rhoj)
+                           : monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rhoj))
+                 : 0.0;
           if constexpr (kV) visc_i = std::max(visc_i, std::abs(mu));
           const double inv_rr = 1.0 / (rhoi * rhoj);
           const Sym3& sj = sig[j];
@@ -660,7 +827,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             if constexpr (kF) {
               Vec<D>& Aj = A[j];
               soil::hourglass_residual<D>(dv, Lg[i].data(), Lg[j].data(), xij, e);
-              const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho[j], F, nb_r2[k], eta2);
+              const double q = soil::hourglass_pair_factor(kMulti ? mix_i[lm[j]].hg_nu : hg_nu, rhoi,
+                                                           rho[j], F, nb_r2[k], eta2);
               for (int a = 0; a < D; ++a) {
                 ai[a] += mass[j] * q * e[a];
                 Aj[a] -= mi * q * e[a];
@@ -711,35 +879,38 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
               if (hg)
                 for (int a = 0; a < D; ++a)
                   for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
-              dri += m_w * (vi - vs[j]).dot(gW);
+              dri += m_wi * (vi - vs[j]).dot(gW);
             }
             if constexpr (!kF) continue;
-            const double inv_rr = 1.0 / (rhoi * rho_w);
+            const double inv_rr = 1.0 / (rhoi * rho_wi);
             Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
             if (art_on && tensile[i]) {
               const double fn = art_f_(r);
               for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
             }
-            const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
+            const double pi_ij = kMulti ? monaghan_pi(vdx, mu, mix_i[lm[i]].minus_alpha_cp, mix_i[lm[i]].beta,
+                                                      rhoi, rho_wi)
+                                        : monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
             Vec<D> fw;
             if (!corr) {
               Sym3 T = add_scaled(si, 1.0, stress_s[j]);
               for (int c = 0; c < 6; ++c) T.c[c] = T.c[c] * inv_rr + Rw.c[c];
-              fw = m_w * (contract<D>(T, gW) - pi_ij * gW);
+              fw = m_wi * (contract<D>(T, gW) - pi_ij * gW);
             } else {
               // Bonet & Lok, as for soil pairs.
               Vec<D> gi, gw;
               corrected<D>(corr_[i], gW, gi);
               corrected<D>(corr_s_[j], gW, gw);
-              fw = m_w * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
+              fw = m_wi * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
                           contract<D>(Rw, gW) - pi_ij * gW);
             }
             if (hg) {
               // The wall moves as the soil sees it (vext); its gradient is taken as i's.
               double e[D];
               soil::hourglass_residual<D>(dv.data(), Lg[i].data(), Lg[i].data(), dx.data(), e);
-              const double q = soil::hourglass_pair_factor(hg_nu, rhoi, rho_w, F, r2, eta2);
-              for (int a = 0; a < D; ++a) fw[a] += m_w * q * e[a];
+              const double q =
+                  soil::hourglass_pair_factor(kMulti ? mix_i[lm[i]].hg_nu : hg_nu, rhoi, rho_wi, F, r2, eta2);
+              for (int a = 0; a < D; ++a) fw[a] += m_wi * q * e[a];
             }
             if (body_of && body_of[j] >= 0 && r < barrier.r0 && r > 0) {
               const Vec<D> nrm = dx / r;
@@ -766,25 +937,26 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
 
   // Sum the thread arrays, then the stress rate and the stable dt per particle.
   const Vec<D> gravity = sim.gravity;
-  const bool damp = p_.damping > 0 && sim.time < p_.damping_until;
-  // Bui & Fukagawa: damping force -c_d v with c_d = xi sqrt(E / (rho h^2)).
-  const double c_d = damp ? p_.damping * std::sqrt(p_.E / (p_.rho * h * h)) : 0.0;
+  // Bui & Fukagawa's damping force -c_d v, per material while its damping lasts.
+  std::vector<double> c_d(nm);
+  for (std::size_t m = 0; m < nm; ++m)
+    c_d[m] = mats_[m].p.damping > 0 && sim.time < mats_[m].p.damping_until ? mats_[m].c_damp : 0.0;
   double dt_min = std::numeric_limits<double>::infinity();
   if constexpr (!kV) {
     // The accelerations alone.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      Vec<D> ai = gravity - c_d * v[i];
+      Vec<D> ai = gravity - c_d[lm[i]] * v[i];
       for (int t = 0; t < nt; ++t) ai += acc_t_.per_thread[t][i];
       acc_[i] = ai;
     }
     return;
   }
-  soil::SoilModel& model = *model_;
-  model.begin_rates(n);
+  for (auto& m : mats_) m.model->begin_rates(n);
 #pragma omp parallel for schedule(static) reduction(min : dt_min)
   for (std::size_t i = 0; i < n; ++i) {
-    Vec<D> ai = gravity - c_d * v[i];
+    const Material& mat = mats_[lm[i]];
+    Vec<D> ai = gravity - c_d[lm[i]] * v[i];
     double dri = 0, visc = 0;
     double L[D * D] = {};
     Sym3 Dfi;
@@ -807,16 +979,16 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
     const Sym3 eps_dot = soil::strain_rate(Lm);
     const soil::Spin3 omega = soil::spin_rate(Lm);
     double lambda_dot = 0;
-    Sym3 ds = model.stress_rate(i, sig[i], eps_p_[i], eps_dot, omega, lambda_dot);
+    Sym3 ds = mat.model->stress_rate(i, sig[i], eps_p_[i], eps_dot, omega, lambda_dot);
     lambda_dot_[i] = lambda_dot;
     if (diffuse) ds = add_scaled(ds, 1.0, Dfi);
     dstress_[i] = ds;
     // Monaghan & Kos 1999 criteria on the P-wave speed (docs/case-format.md).
-    dt_i_[i] = particle_dt(h, ai.norm(), cp_, visc);
+    dt_i_[i] = particle_dt(h, ai.norm(), mat.cp, visc);
     // The explicit viscous limit of the hourglass term, dt <= 0.125 h^2 / nu (Morris et al.
     // 1997), a bound that already holds its own safety margin: divided by the cfl that the
     // step multiplies every limit by, so that it binds only past that bound.
-    if (hg) dt_i_[i] = std::min(dt_i_[i], 0.125 * h * h / (hg_nu * cfl));
+    if (hg) dt_i_[i] = std::min(dt_i_[i], 0.125 * h * h / (hg_nu_max_ * cfl));
     dt_min = std::min(dt_min, dt_i_[i]);
   }
   dt_stable_ = dt_min;
@@ -843,13 +1015,12 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
   const std::size_t n = g_.size();
-  model_->begin_update(n);
-  const soil::SoilModel& model = *model_;
+  for (auto& m : mats_) m.model->begin_update(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_n_[i] = stress_[i];
     stress_[i] = add_scaled(stress_[i], 0.5 * dt, dstress_[i]);
-    model.admissible(i, stress_[i], eps_p_[i]);
+    mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
   }
 }
 
@@ -861,14 +1032,12 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
-  const double flow_norm = model_->flow_norm();
   const std::size_t n = g_.size();
-  model_->begin_update(n);
-  const soil::SoilModel& model = *model_;
+  const std::vector<double> flow_norm = flow_norms();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_[i] = add_scaled(stress_n_[i], dt, dstress_[i]);
-    eps_p_[i] += model.admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm;
+    eps_p_[i] += mat_of(i).model->admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm[lmat_[i]];
   }
 }
 
@@ -915,22 +1084,23 @@ template <int D>
 void SoilModule<D>::drift_state_half(const std::vector<double>& rho0, const std::vector<Sym3>& sigma0,
                                      double dt, bool plastic_counts) {
   const std::size_t n = g_.size();
-  const double hdt = 0.5 * dt, flow_norm = model_->flow_norm();
-  model_->begin_update(n);
-  const soil::SoilModel& model = *model_;
+  const double hdt = 0.5 * dt;
+  const std::vector<double> flow_norm = flow_norms();
   auto& rho = g_.rho();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rho[i] = rho0[i] + hdt * drho_[i];
     stress_[i] = add_scaled(sigma0[i], hdt, dstress_[i]);
-    const double ret = model.admissible(i, stress_[i], eps_p_[i]);
-    if (plastic_counts) eps_p_[i] += ret + lambda_dot_[i] * hdt * flow_norm;
+    const double ret = mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
+    if (plastic_counts) eps_p_[i] += ret + lambda_dot_[i] * hdt * flow_norm[lmat_[i]];
   }
 }
 
 template <int D>
 void SoilModule<D>::restore(const typename Module<D>::Fields& f) {
   const std::size_t n = g_.size();
+  // The material column is the group's own (mat); lmat_ is derived from it.
+  for (std::size_t i = 0; i < n; ++i) lmat_[i] = local_of_mat_[g_.mat()[i]];
   auto need = [&](const char* name, int nc) -> const std::vector<double>& {
     auto it = f.find(name);
     if (it == f.end() || it->second.first != nc || it->second.second.size() != n * nc)
@@ -989,7 +1159,16 @@ template class SoilModule<3>;
 void register_soil(Registry& r) {
   r.add(MaterialType{"soil", "soil/drucker-prager", MaterialKind::Continuum,
                      [](const XmlElem& e, const Constants& c) { return parse_soil(e, c).rho; },
-                     true});
+                     false, false,
+                     [](const XmlElem& e, const Constants& c) {
+                       const SoilParams p = parse_soil(e, c);
+                       return MaterialStrength{p.c, p.phi, p.rho, p.srf};
+                     },
+                     [](const std::vector<XmlElem>& es, const Constants& c, const std::string& integrator) {
+                       std::vector<SoilParams> ps;
+                       for (const auto& e : es) ps.push_back(parse_soil(e, c));
+                       check_soil_set(es, ps, integrator == "dkd");
+                     }});
   r.add(ModuleType{"soil/drucker-prager", [] { return std::make_unique<SoilModule<2>>(); },
                    [] { return std::make_unique<SoilModule<3>>(); }});
 }

@@ -12,7 +12,9 @@
 // stress and velocity are extrapolated from the soil (Adami et al. 2012, applied to the
 // stress tensor), the same mechanism that will carry rock surfaces.
 #pragma once
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/group_grid.hpp"
 #include "core/module.hpp"
@@ -55,14 +57,25 @@ class SoilModule final : public Module<D> {
   // With "dkd", also the rates of the last velocity pass, which the next step starts from.
   std::vector<std::string> output_columns() const override {
     std::vector<std::string> c{"stress", "eps_p", "p", "disp"};
-    if (p_.hourglass > 0) c.push_back("grad_v");
+    if (hg_any_) c.push_back("grad_v");
     if (dkd_) c.insert(c.end(), {"acc", "drho", "dstress", "lambda_dot", "dt_stable"});
     return c;
   }
   // stress and eps_p as written; the initial positions from pos - disp; grad_v where written
   // (zero otherwise: the first rates then see the full relative velocity).
   void restore(const typename Module<D>::Fields& f) override;
+  // The first soil material of the case (every material: materials()).
   const SoilParams& params() const { return p_; }
+
+  // One <soil> material of the case and what the loops read of it.
+  struct Material {
+    SoilParams p;
+    soil::SoilModel* model = nullptr;  // p.model
+    soil::DpConstants cone;            // the model's cone in force now (select_strength)
+    double cp = 0;                     // P-wave speed
+    double c_damp = 0;                 // Bui & Fukagawa's c_d = xi sqrt(E / (rho h^2))
+  };
+  const std::vector<Material>& materials() const { return mats_; }
 
  private:
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
@@ -71,8 +84,17 @@ class SoilModule final : public Module<D> {
   // Pass::All: one pass for every rate (symplectic); Velocity and Force: the two passes of
   // "dkd" (Module::supports_dkd).
   enum class Pass { All, Velocity, Force };
-  template <Pass kPass, class K, class P>
+  // kMulti: several soil materials, whose pairs mix their viscosity and hourglass
+  // coefficients (pair_mix_); without it the loop reads the one material's constants.
+  template <Pass kPass, bool kMulti, class K, class P>
   void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
+  template <Pass kPass, class K, class P>
+  void rates_pass(Simulation<D>& sim, const K& kernel, const P& per) {
+    if (multi_)
+      rates_with<kPass, true>(sim, kernel, per);
+    else
+      rates_with<kPass, false>(sim, kernel, per);
+  }
   // "dkd": the first half drift, and the kick with the positions' second half drift.
   void drift_first_half(double dt);
   void kick_and_drift(double dt);
@@ -82,21 +104,45 @@ class SoilModule final : public Module<D> {
   template <class K, class P>
   void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
   void set_geostatic_stress(const Simulation<D>& sim);
+  void set_layered_geostatic_stress(const Simulation<D>& sim);
+  // The case's <soil> materials: parsed, checked for the settings they must share, and the
+  // pair coefficients mixed.
+  void setup_materials(Simulation<D>& sim);
+  void log_material(std::ostream& os, const Material& m) const;
   // The velocity gradient the hourglass control keeps for particle i (soil_module.cpp).
   std::array<double, D * D> renormalised_gradient(const Eigen::Matrix3d& L, std::size_t i,
                                                   int nt) const;
   // The cone in force at time t (SoilParams::srf_at: strength reduction), set in the model.
+  // Strength reduction applies to every material with the same factor (the settings are
+  // the case's: setup_materials checks that the materials agree on them).
   void select_strength(double t) {
     const double f = p_.srf_at(t);
     if (f != srf_now_) {
-      model_->set_strength_factor(srf_now_ = f);
-      dp_ = model_->cone();
+      srf_now_ = f;
+      for (auto& m : mats_) {
+        m.model->set_strength_factor(f);
+        m.cone = m.model->cone();
+      }
+      dp_ = mats_[0].cone;
     }
   }
+  // An explicit update of the stress begins: each material's flow_norm(), by index in mats_,
+  // and its model told (begin_update).
+  std::vector<double> flow_norms() {
+    std::vector<double> f;
+    for (auto& m : mats_) {
+      f.push_back(m.model->flow_norm());
+      m.model->begin_update(g_.size());
+    }
+    return f;
+  }
+  // Particle i's material (lmat_, a state column, follows the particles' order).
+  const Material& mat_of(std::size_t i) const { return mats_[lmat_[i]]; }
 
   ParticleSet<D> g_{"soil"};
   GroupGrid<D> grid_;
   // State.
+  std::vector<std::uint8_t>& lmat_;  // per particle: its index in mats_ (from mat: setup, restore)
   std::vector<Sym3>& stress_;
   std::vector<double>& eps_p_;   // accumulated equivalent plastic strain
   std::vector<Vec<D>>& pos0_;    // position at t = 0, for displacements
@@ -133,12 +179,24 @@ class SoilModule final : public Module<D> {
   // free surface too).
   ThreadArrays<Mat> hgm_t_;
 
-  SoilParams p_;
-  soil::SoilModel* model_ = nullptr;  // p_.model: the constitutive model (soil/soil_model.hpp)
+  SoilParams p_;                // the first material: the settings every material shares
+  std::vector<Material> mats_;
+  bool multi_ = false;          // more than one soil material
+  std::vector<std::uint8_t> local_of_mat_;  // the case's material index -> index in mats_
+  // Per pair of materials (a, b), row-major: -alpha c_p and beta of Monaghan's viscosity and
+  // the hourglass viscosity nu = zeta c_p h, each the mean of the two materials' own (for
+  // a == b exactly the material's).
+  struct PairMix {
+    double minus_alpha_cp = 0, beta = 0, hg_nu = 0;
+  };
+  std::vector<PairMix> pair_mix_;
+  bool hg_any_ = false;         // hourglass control in some material
+  bool art_any_ = false;        // artificial stress in some material
+  double hg_nu_max_ = 0;        // the largest hourglass viscosity, for the time step
   soil::DpConstants dp_;       // the model's cone in force now (select_strength)
   double srf_now_ = 0;         // the strength reduction factor dp_ has
   soil::ElasticModuli el_;
-  double cp_ = 0;        // P-wave speed
+  double cp_ = 0;        // P-wave speed (the largest of the materials')
   double art_n_ = 0;     // artificial stress exponent used
   double w_dp_ = 0;      // W(dp), for f_ij = (W_ij / W(dp))^n
   soil::ArtificialStressFactor art_f_;  // f_ij^n tabulated in r (artificial_stress_factor.hpp)
