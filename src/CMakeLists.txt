@@ -56,7 +56,3 @@ endforeach()
 add_executable(talus app/main.cpp app/args.cpp app/wait_policy.cpp)
 target_link_libraries(talus PRIVATE talus_lib)
 set_target_properties(talus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# `talus fos` reads the <soil> element with the soil module's parser when the module is built.
-if("soil" IN_LIST TALUS_MODULES)
-  target_compile_definitions(talus PRIVATE TALUS_HAVE_SOIL=1)
-endif()

@@ -2,6 +2,7 @@
 // parse arguments, call, map errors to exit codes (0 success, 2 bad input, 1 run failure).
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,9 +25,6 @@
 #include "post/vtk_export.hpp"
 #include "run/run_driver.hpp"
 #include "run/sweep.hpp"
-#ifdef TALUS_HAVE_SOIL
-#include "soil/soil_params.hpp"
-#endif
 
 #ifndef TALUS_VERSION
 #define TALUS_VERSION "dev"
@@ -108,7 +106,9 @@ const char* kFosHelp =
     "method of slices on circular slip surfaces, plane strain, dry soil (no pore pressure).\n"
     "The ground surface is taken from the soil's particles (what gencase would generate: the\n"
     "top of each lattice column), the rigid base is the lowest level of the soil, c and phi\n"
-    "come from <soil> and the unit weight is rho |g|. Circles must cut the ground surface at\n"
+    "come from each <soil> and the unit weight is rho |g|. With several soil materials each\n"
+    "slice weighs the layers above its base, which has the strength of the material there.\n"
+    "Circles must cut the ground surface at\n"
     "both ends and stay above the base; a grid of centres and radii, then a pattern search,\n"
     "finds the critical one. Prints the FoS, the critical circle (centre, radius, entry and\n"
     "exit points) and the number of circles tried. See docs/slope-stability.md.\n"
@@ -315,23 +315,24 @@ int cmd_fos(int argc, char** argv) {
   const CaseDef cd = read_case_file(xml);
   if (cd.constants.dim != 2)
     throw InputError(xml + ": talus fos analyses 2D (plane-strain) cases, this case has dim=3");
-  int soil = -1;
-  for (std::size_t m = 0; m < cd.materials.size(); ++m)
-    if (cd.materials[m].tag == "soil") soil = static_cast<int>(m);
-  if (soil < 0)
-    throw InputError(xml + ": the case has no <soil> material (talus fos needs its c, phi and rho)");
-  const MaterialDef& md = cd.materials[soil];
-#ifdef TALUS_HAVE_SOIL
-  const SoilParams sp = parse_soil(md.xml(), cd.constants);
-  const double c = sp.c, phi = sp.phi, rho = sp.rho;
+  // The soil materials and their strength, through the registry (the soil module's query).
+  const Registry& reg = Registry::instance();
+  std::vector<int> soils;  // case material index of each soil material
+  std::vector<MaterialStrength> strength;
+  for (std::size_t m = 0; m < cd.materials.size(); ++m) {
+    const MaterialType* type = reg.material(cd.materials[m].tag);
+    if (!type || !type->strength) continue;
+    soils.push_back(static_cast<int>(m));
+    strength.push_back(type->strength(cd.materials[m].xml(), cd.constants));
+  }
+  if (soils.empty())
+    throw InputError(xml + ": the case has no soil material (talus fos needs its c, phi and rho)" +
+                     (reg.material("soil") ? "" : "; this build has no soil module (TALUS_MODULES)"));
+  const MaterialDef& md = cd.materials[soils[0]];
   // The case's own strength reduction belongs to the SPH run (from srf_from on); talus fos
   // takes the full strength and reduces it only by --srf.
-  const double case_srf = sp.srf;
-#else
-  (void)md;
-  double c = 0, phi = 0, rho = 0, case_srf = 1;
-  throw InputError(xml + ": this build has no soil module (TALUS_MODULES), so no <soil> to analyse");
-#endif
+  const double case_srf = strength[0].srf;
+  const double c = strength[0].c, phi = strength[0].phi, rho = strength[0].rho;
   const Eigen::Vector3d g = cd.constants.gravity;
   if (!(g.x() == 0 && g.y() < 0))
     throw InputError(xml + ": talus fos needs gravity along -y, the case has gravity (" +
@@ -340,8 +341,13 @@ int cmd_fos(int argc, char** argv) {
 
   const GeneratedParticles gp = generate_particles(cd);
   std::vector<Eigen::Vector2d> pts;
-  for (std::size_t i = 0; i < gp.size(); ++i)
-    if (gp.mat[i] == soil) pts.emplace_back(gp.pos[i].x(), gp.pos[i].y());
+  std::vector<int> pmat;  // index into soils
+  for (std::size_t i = 0; i < gp.size(); ++i) {
+    const auto it = std::find(soils.begin(), soils.end(), static_cast<int>(gp.mat[i]));
+    if (it == soils.end()) continue;
+    pts.emplace_back(gp.pos[i].x(), gp.pos[i].y());
+    pmat.push_back(static_cast<int>(it - soils.begin()));
+  }
   const double dp = cd.constants.dp;
   double spread = 0;
   SlopeProfile prof;
@@ -350,8 +356,20 @@ int cmd_fos(int argc, char** argv) {
   } catch (const InputError& e) {
     throw InputError(md.xml().where() + ": " + e.what());
   }
+  auto reduced = [&](const MaterialStrength& m) {
+    return SoilStrength{m.c / srf, std::atan(std::tan(m.phi) / srf), m.rho * g.norm()};
+  };
   const double c_used = c / srf, phi_used = std::atan(std::tan(phi) / srf);
-  const FosSearchResult r = search_critical_circle(prof, c_used, phi_used, gamma, opt);
+  // One material: the homogeneous method; several: each slice's weight and base strength from
+  // the layers (SoilColumns).
+  FosSearchResult r;
+  if (soils.size() == 1) {
+    r = search_critical_circle(prof, c_used, phi_used, gamma, opt);
+  } else {
+    std::vector<SoilStrength> mats;
+    for (const auto& m : strength) mats.push_back(reduced(m));
+    r = search_critical_circle(prof, columns_from_particles(pts, pmat, mats, dp), opt);
+  }
   if (!r.found)
     throw InputError(xml + ": no slip circle cuts the ground surface twice and stays above the "
                      "base with a driving moment (is the ground flat?)");
@@ -360,14 +378,20 @@ int cmd_fos(int argc, char** argv) {
   const double rad2deg = 180.0 / M_PI;
   const Eigen::Vector2d en = r.best.entry(), ex = r.best.exit();
 
-  std::printf("case '%s', soil '%s': c = %g Pa, phi = %g deg, gamma = %g N/m^3 (rho %g kg/m^3, |g| %g m/s^2)\n",
-              cd.name.c_str(), md.name.c_str(), c, phi * rad2deg, gamma, rho, g.norm());
+  for (std::size_t k = 0; k < soils.size(); ++k)
+    std::printf("case '%s', soil '%s': c = %g Pa, phi = %g deg, gamma = %g N/m^3 (rho %g kg/m^3, |g| %g m/s^2)\n",
+                cd.name.c_str(), cd.materials[soils[k]].name.c_str(), strength[k].c, strength[k].phi * rad2deg,
+                strength[k].rho * g.norm(), strength[k].rho, g.norm());
+  if (soils.size() > 1)
+    std::printf("layers: each slice weighs the soil above its base, which has the strength of the "
+                "material there\n");
   if (case_srf != 1)
     std::printf("note: the case's <soil srf=\"%g\"> (for the SPH run) is not applied; --srf sets "
                 "the reduction here\n", case_srf);
   if (srf != 1)
-    std::printf("strength reduction srf = %g: c = %g Pa, phi = %g deg\n", srf, c_used,
-                phi_used * rad2deg);
+    for (std::size_t k = 0; k < soils.size(); ++k)
+      std::printf("strength reduction srf = %g: soil '%s' c = %g Pa, phi = %g deg\n", srf,
+                  cd.materials[soils[k]].name.c_str(), reduced(strength[k]).c, reduced(strength[k]).phi * rad2deg);
   std::printf("ground: soil from x = %g to %g m, slope height %g m, rigid base at y = %g m\n",
               prof.x0(), prof.x1(), prof.height(), prof.y_base);
   if (spread > 0.5 * dp)
@@ -394,7 +418,14 @@ int cmd_fos(int argc, char** argv) {
          ", \"srf\": " + jnum(srf) + ", \"case_srf\": " + jnum(case_srf) +
          ", \"c_used\": " + jnum(c_used) +
          ", \"phi_used_deg\": " + jnum(phi_used * rad2deg) +
-         ", \"nslices\": " + std::to_string(opt.nslices) + ", \"dp\": " + jnum(dp) + "},\n";
+         ", \"nslices\": " + std::to_string(opt.nslices) + ", \"dp\": " + jnum(dp) + ",\n";
+    // Every soil material (the fields above are the first one's).
+    o += "    \"materials\": [";
+    for (std::size_t k = 0; k < soils.size(); ++k)
+      o += std::string(k ? ", " : "") + "{\"name\": " + jstr(cd.materials[soils[k]].name) +
+           ", \"c\": " + jnum(strength[k].c) + ", \"phi_deg\": " + jnum(strength[k].phi * rad2deg) +
+           ", \"rho\": " + jnum(strength[k].rho) + ", \"gamma\": " + jnum(strength[k].rho * g.norm()) + "}";
+    o += "]},\n";
     o += "  \"fos\": " + jnum(r.best.fos) + ",\n";
     o += "  \"circle\": {\"xc\": " + jnum(r.circle.xc) + ", \"yc\": " + jnum(r.circle.yc) +
          ", \"r\": " + jnum(r.circle.r) + "},\n";

@@ -154,8 +154,60 @@ SlipStatus bishop_check(const SlopeProfile& p, const SlipCircle& s) {
   return slip_interval(p, s, x1, x2);
 }
 
-BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, double phi,
-                        double gamma, int nslices) {
+const std::vector<SoilColumns::Run>& SoilColumns::column_at(double x) const {
+  const long k = static_cast<long>(std::floor(x / dp)) - first;
+  return columns[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(columns.size()) - 1))];
+}
+
+double SoilColumns::weight_between(double x, double yb, double ys) const {
+  double w = 0, top = kInf;
+  for (const Run& run : column_at(x)) {
+    const double hi = std::min(top, ys), lo = std::max(run.y_bottom, yb);
+    if (hi > lo) w += materials[run.mat].gamma * (hi - lo);
+    top = run.y_bottom;
+    if (top <= yb) break;
+  }
+  return w;
+}
+
+const SoilStrength& SoilColumns::at(double x, double y) const {
+  const auto& col = column_at(x);
+  for (const Run& run : col)
+    if (y >= run.y_bottom) return materials[run.mat];
+  return materials[col.back().mat];
+}
+
+SoilColumns columns_from_particles(const std::vector<Eigen::Vector2d>& pos, const std::vector<int>& mat,
+                                   std::vector<SoilStrength> materials, double dp) {
+  if (pos.empty()) throw InputError("no soil particles to take the layers from");
+  std::map<long, std::vector<std::pair<double, int>>> col;  // column -> (y, material)
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    col[static_cast<long>(std::floor(pos[i].x() / dp))].emplace_back(pos[i].y(), mat[i]);
+  SoilColumns sc;
+  sc.dp = dp;
+  sc.materials = std::move(materials);
+  sc.first = col.begin()->first;
+  sc.columns.resize(static_cast<std::size_t>(col.rbegin()->first - sc.first + 1));
+  for (auto& [k, pts] : col) {
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    auto& runs = sc.columns[static_cast<std::size_t>(k - sc.first)];
+    for (std::size_t q = 0; q + 1 < pts.size(); ++q)
+      if (pts[q].second != pts[q + 1].second) runs.push_back({0.5 * (pts[q].first + pts[q + 1].first), pts[q].second});
+    runs.push_back({-kInf, pts.back().second});
+  }
+  // A column without particles (a gap; profile_from_particles refuses it) takes its neighbour's.
+  for (std::size_t k = 1; k < sc.columns.size(); ++k)
+    if (sc.columns[k].empty()) sc.columns[k] = sc.columns[k - 1];
+  return sc;
+}
+
+namespace {
+
+// Bishop's simplified method on the slices of circle s, whose weight W and base strength c,
+// tan(phi) `slice(xm, yb, ys, b, W, c, t)` gives (xm: the slice's mid-point, yb and ys its base
+// on the arc and the ground there, b its width).
+template <class Slice>
+BishopResult bishop_slices(const SlopeProfile& p, const SlipCircle& s, int nslices, const Slice& slice) {
   BishopResult r;
   double x1 = 0, x2 = 0;
   r.status = slip_interval(p, s, x1, x2);
@@ -164,12 +216,14 @@ BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, do
   const double R = s.r, b = (x2 - x1) / n;
   // Slices: weight from the mid-point height, base inclination from the mid-point of the arc.
   std::vector<double> W(n), u(n), ca(n);  // u = (xc - x)/R, the sine of alpha for dir = +1
+  std::vector<double> cs(n), ts(n);       // the base's c and tan(phi)
   double moment = 0;
+  bool frictionless = true;
   for (int i = 0; i < n; ++i) {
     const double xm = x1 + (i + 0.5) * b, dx = xm - s.xc;
     const double q = std::sqrt(std::max(R * R - dx * dx, 0.0));
-    const double h = std::max(p.ground(xm) - (s.yc - q), 0.0);
-    W[i] = gamma * b * h;
+    slice(xm, s.yc - q, p.ground(xm), b, W[i], cs[i], ts[i]);
+    frictionless = frictionless && ts[i] == 0;
     u[i] = -dx / R;
     ca[i] = q / R;
     moment += W[i] * u[i];
@@ -184,11 +238,10 @@ BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, do
     r.status = SlipStatus::NoDriving;
     return r;
   }
-  const double t = std::tan(phi);
   // Start from the ordinary method of slices (Fellenius 1936):
   // F0 = sum[c b / cos(alpha) + W cos(alpha) tan(phi)] / sum W sin(alpha).
   double F = 0;
-  for (int i = 0; i < n; ++i) F += c * b / std::max(ca[i], 1e-12) + W[i] * ca[i] * t;
+  for (int i = 0; i < n; ++i) F += cs[i] * b / std::max(ca[i], 1e-12) + W[i] * ca[i] * ts[i];
   F /= driving;
   // Bishop (1955), simplified: F = sum[(c b + W tan(phi)) / m_alpha] / sum W sin(alpha),
   // m_alpha = cos(alpha) + sin(alpha) tan(phi) / F. During the iteration m_alpha of the toe-side
@@ -196,14 +249,14 @@ BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, do
   // circle whose converged F needs m_alpha <= 0.2 there is rejected below, so this limit never
   // acts on a result. Head-side slices have m_alpha > 0 for every F > 0.
   auto sin_alpha = [&](int i) { return r.dir * u[i]; };
-  auto malpha = [&](int i, double f) { return ca[i] + sin_alpha(i) * t / f; };
-  bool converged = t == 0;  // phi = 0: m_alpha = cos(alpha), F is the start value
+  auto malpha = [&](int i, double f) { return ca[i] + sin_alpha(i) * ts[i] / f; };
+  bool converged = frictionless;  // phi = 0: m_alpha = cos(alpha), F is the start value
   for (r.iterations = 0; !converged && r.iterations < kMaxIter; ++r.iterations) {
     if (!(F > 0)) break;
     double num = 0;
     for (int i = 0; i < n; ++i) {
       const double m = malpha(i, F);
-      num += (c * b + W[i] * t) / (sin_alpha(i) < 0 ? std::max(m, kMinMAlpha) : std::max(m, 1e-12));
+      num += (cs[i] * b + W[i] * ts[i]) / (sin_alpha(i) < 0 ? std::max(m, kMinMAlpha) : std::max(m, 1e-12));
     }
     const double Fn = num / driving;
     const double dF = Fn - F;
@@ -229,8 +282,9 @@ BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, do
   return r;
 }
 
-FosSearchResult search_critical_circle(const SlopeProfile& p, double c, double phi, double gamma,
-                                       const FosSearchOptions& opt) {
+// The critical circle for `fos(circle)`, a bishop_fos of one soil description.
+template <class Fos>
+FosSearchResult search_circles(const SlopeProfile& p, const FosSearchOptions& opt, const Fos& fos) {
   FosSearchResult res;
   const double H = p.height();
   if (!(H > 0) || p.x.size() < 2) return res;
@@ -252,7 +306,7 @@ FosSearchResult search_critical_circle(const SlopeProfile& p, double c, double p
   auto eval = [&](const SlipCircle& s, BishopResult* out) {
     ++res.tried;
     if (!(s.r > 0)) return kInf;
-    const BishopResult b = bishop_fos(p, s, c, phi, gamma, opt.nslices);
+    const BishopResult b = fos(s);
     if (b.status != SlipStatus::Ok) return kInf;
     ++res.admissible;
     if (out) *out = b;
@@ -362,6 +416,37 @@ FosSearchResult search_critical_circle(const SlopeProfile& p, double c, double p
     }
   }
   return res;
+}
+
+}  // namespace
+
+BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, double phi,
+                        double gamma, int nslices) {
+  const double t = std::tan(phi);
+  return bishop_slices(p, s, nslices, [&](double, double yb, double ys, double b, double& W, double& cb, double& tb) {
+    W = gamma * b * std::max(ys - yb, 0.0);
+    cb = c;
+    tb = t;
+  });
+}
+
+BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, const SoilColumns& soil, int nslices) {
+  return bishop_slices(p, s, nslices, [&](double xm, double yb, double ys, double b, double& W, double& cb, double& tb) {
+    W = b * soil.weight_between(xm, yb, ys);
+    const SoilStrength& m = soil.at(xm, yb);
+    cb = m.c;
+    tb = std::tan(m.phi);
+  });
+}
+
+FosSearchResult search_critical_circle(const SlopeProfile& p, double c, double phi, double gamma,
+                                       const FosSearchOptions& opt) {
+  return search_circles(p, opt, [&](const SlipCircle& s) { return bishop_fos(p, s, c, phi, gamma, opt.nslices); });
+}
+
+FosSearchResult search_critical_circle(const SlopeProfile& p, const SoilColumns& soil,
+                                       const FosSearchOptions& opt) {
+  return search_circles(p, opt, [&](const SlipCircle& s) { return bishop_fos(p, s, soil, opt.nslices); });
 }
 
 std::vector<Eigen::Vector2d> slip_arc_points(const SlipCircle& s, const BishopResult& r, int n) {

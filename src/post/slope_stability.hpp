@@ -1,7 +1,8 @@
 // Limit-equilibrium slope stability for `talus fos`: Bishop's simplified method of slices
 // (Bishop 1955) on circular slip surfaces, and a search for the critical circle. Plane strain,
-// dry soil (no pore pressure), one homogeneous Mohr-Coulomb soil (c, phi, unit weight gamma)
-// lying on a rigid base. Pure functions; the CLI (src/app) builds the profile from a case file.
+// dry soil (no pore pressure), Mohr-Coulomb soil (c, phi, unit weight gamma), homogeneous or in
+// several materials (SoilColumns), lying on a rigid base. Pure functions; the CLI (src/app)
+// builds the profile from a case file.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -34,6 +35,37 @@ struct SlopeProfile {
 // Throws InputError when there are no particles or the columns do not form one body along x.
 SlopeProfile profile_from_particles(const std::vector<Eigen::Vector2d>& pos, double dp,
                                     double* base_spread = nullptr);
+
+// Mohr-Coulomb strength and unit weight of one soil material: c (Pa), phi (rad), gamma (N/m^3).
+struct SoilStrength {
+  double c = 0, phi = 0, gamma = 0;
+};
+
+// Several soil materials across the section: for each lattice column (centres at
+// (k + 1/2) dp), its runs of one material from the top down. A run reaches from the bottom of
+// the run above it (the ground for the first) down to its own `y_bottom`, where the next
+// material starts (midway between the two particles; -inf for the lowest run).
+struct SoilColumns {
+  double dp = 0;
+  long first = 0;  // lattice index of columns[0]
+  std::vector<SoilStrength> materials;
+  struct Run {
+    double y_bottom;
+    int mat;
+  };
+  std::vector<std::vector<Run>> columns;
+  // The runs of the column under x (the outermost column beyond the soil's ends).
+  const std::vector<Run>& column_at(double x) const;
+  // The integral of gamma over [yb, ys] at x: a slice's weight per unit width.
+  double weight_between(double x, double yb, double ys) const;
+  // The material at (x, y), where a slice's base lies.
+  const SoilStrength& at(double x, double y) const;
+};
+
+// The runs from the continuum particles of the soil on the lattice of spacing dp: pos[i] has
+// material mat[i] (an index into `materials`).
+SoilColumns columns_from_particles(const std::vector<Eigen::Vector2d>& pos, const std::vector<int>& mat,
+                                   std::vector<SoilStrength> materials, double dp);
 
 struct SlipCircle {
   double xc = 0, yc = 0, r = 0;
@@ -75,6 +107,10 @@ struct BishopResult {
 SlipStatus bishop_check(const SlopeProfile& p, const SlipCircle& s);  // geometry only
 BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, double c, double phi,
                         double gamma, int nslices = 100);
+// The same in several materials: each slice's weight is the integral of gamma over its height
+// at its mid-point, and its base has the strength of the material there.
+BishopResult bishop_fos(const SlopeProfile& p, const SlipCircle& s, const SoilColumns& soil,
+                        int nslices = 100);
 
 struct FosSearchOptions {
   int nslices = 100;
@@ -98,6 +134,8 @@ struct FosSearchResult {
 // both ends and stay above the rigid base. A grid of centres above the slope, with radii from
 // the surface down to the base, then a pattern search from the best grid circles.
 FosSearchResult search_critical_circle(const SlopeProfile& p, double c, double phi, double gamma,
+                                       const FosSearchOptions& opt = {});
+FosSearchResult search_critical_circle(const SlopeProfile& p, const SoilColumns& soil,
                                        const FosSearchOptions& opt = {});
 
 // Points of the slip arc from the entry to the exit (n + 1 points), and the closed polygon of

@@ -2,11 +2,14 @@
 // profiles given directly: the ground profile from lattice columns, phi = 0 against the exact
 // circular segment, the Bishop iteration against its equation, the infinite-slope limit
 // tan(phi)/tan(beta) of a frictional slope, strength reduction, and the admissibility rules
-// (rigid base, walls at the ends of the soil, m_alpha <= 0.2).
+// (rigid base, walls at the ends of the soil, m_alpha <= 0.2); and soil in layers (SoilColumns).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "post/slope_stability.hpp"
@@ -224,4 +227,124 @@ TEST(SlopeStability, AdmissibleCirclesOnly) {
       }
   EXPECT_GT(small, 0);
   EXPECT_GT(ok, 0);
+}
+
+namespace {
+
+// Griffiths & Lane's profile in two materials: `lower` below y = y_if, `upper` above it, as
+// lattice columns of spacing dp over x = 0...40.
+SoilColumns two_layers(const SlopeProfile& p, const SoilStrength& lower, const SoilStrength& upper,
+                       double y_if, double dp = 0.5) {
+  SoilColumns sc;
+  sc.dp = dp;
+  sc.first = 0;
+  sc.materials = {lower, upper};
+  for (int k = 0; k * dp < p.x1(); ++k) {
+    const double top = p.ground((k + 0.5) * dp);
+    std::vector<SoilColumns::Run> runs;
+    if (top > y_if) runs.push_back({y_if, 1});
+    runs.push_back({-std::numeric_limits<double>::infinity(), 0});
+    sc.columns.push_back(runs);
+  }
+  return sc;
+}
+
+}  // namespace
+
+TEST(SlopeStability, LayersFromLatticeParticles) {
+  // Two columns at dp = 0.5: the left one has 2 particles of material 1 over 2 of material 0;
+  // the right one only material 0. The interface lies midway between the two particles.
+  const double dp = 0.5;
+  std::vector<Eigen::Vector2d> pts{{0.25, 0.25}, {0.25, 0.75}, {0.25, 1.25}, {0.25, 1.75}, {0.75, 0.25}};
+  const std::vector<int> mat{0, 0, 1, 1, 0};
+  const SoilColumns sc = columns_from_particles(pts, mat, {{1e3, 0.1, 10}, {2e3, 0.2, 30}}, dp);
+  ASSERT_EQ(sc.columns.size(), 2u);
+  ASSERT_EQ(sc.columns[0].size(), 2u);
+  EXPECT_DOUBLE_EQ(sc.columns[0][0].y_bottom, 1.0);
+  EXPECT_EQ(sc.columns[0][0].mat, 1);
+  EXPECT_EQ(sc.columns[0][1].mat, 0);
+  EXPECT_EQ(sc.columns[1].size(), 1u);
+  // Weight from y = 0.5 to the ground at 2: 30 x 1 (material 1) + 10 x 0.5 (material 0).
+  EXPECT_DOUBLE_EQ(sc.weight_between(0.3, 0.5, 2.0), 35.0);
+  EXPECT_DOUBLE_EQ(sc.weight_between(0.3, 1.5, 2.0), 15.0);
+  EXPECT_DOUBLE_EQ(sc.weight_between(0.7, 0.5, 1.0), 5.0);
+  EXPECT_DOUBLE_EQ(sc.at(0.3, 1.2).c, 2e3);
+  EXPECT_DOUBLE_EQ(sc.at(0.3, 0.8).c, 1e3);
+  EXPECT_DOUBLE_EQ(sc.at(0.7, 1.2).c, 1e3);
+  // Beyond the soil's ends the outer column holds.
+  EXPECT_DOUBLE_EQ(sc.at(-1.0, 1.2).c, 2e3);
+  EXPECT_DOUBLE_EQ(sc.at(5.0, 1.2).c, 1e3);
+}
+
+TEST(SlopeStability, IdenticalLayersGiveTheHomogeneousFos) {
+  // The same soil in two layers is the homogeneous soil: a slice's weight is split at the
+  // interface and summed again, its base has the same strength.
+  const SlopeProfile p = gl_profile();
+  const SoilStrength soil{10e3, deg(20), 20e3};
+  const SoilColumns sc = two_layers(p, soil, soil, 5.0);
+  for (const SlipCircle& s : {SlipCircle{36, 25, 24.8}, SlipCircle{30, 20, 19}}) {
+    const BishopResult h = bishop_fos(p, s, soil.c, soil.phi, soil.gamma);
+    const BishopResult l = bishop_fos(p, s, sc);
+    ASSERT_EQ(h.status, SlipStatus::Ok);
+    ASSERT_EQ(l.status, SlipStatus::Ok);
+    EXPECT_NEAR(l.fos, h.fos, 1e-12 * h.fos);
+    EXPECT_NEAR(l.weight, h.weight, 1e-12 * h.weight);
+  }
+  const FosSearchResult rh = search_critical_circle(p, soil.c, soil.phi, soil.gamma);
+  const FosSearchResult rl = search_critical_circle(p, sc);
+  ASSERT_TRUE(rh.found && rl.found);
+  EXPECT_NEAR(rl.best.fos, rh.best.fos, 1e-9 * rh.best.fos);
+}
+
+TEST(SlopeStability, LayeredIterationSolvesBishopsEquation) {
+  // Two layers, interface y = 5: a firm crust (c 20 kPa, phi 25 deg, 19 kN/m^3) over clay
+  // (10 kPa, 15 deg, 21 kN/m^3). Rebuilt here by hand for 3 and 40 slices: each slice weighs
+  // gamma_crust times its height above y = 5 plus gamma_clay times its height below it, and
+  // its base has the strength of the layer it lies in. The returned F solves
+  // F sum W sin a = sum (c b + W tan phi) / (cos a + sin a tan phi / F).
+  const SlopeProfile p = gl_profile();
+  const SoilStrength clay{10e3, deg(15), 21e3}, crust{20e3, deg(25), 19e3};
+  const double y_if = 5;
+  const SoilColumns sc = two_layers(p, clay, crust, y_if, 0.01);
+  const SlipCircle s{36, 25, 24.8};
+  for (int n : {3, 40}) {
+    const BishopResult b = bishop_fos(p, s, sc, n);
+    ASSERT_EQ(b.status, SlipStatus::Ok);
+    const double bw = (b.x2 - b.x1) / n;
+    double lhs = 0, rhs = 0;
+    int in_crust = 0;
+    for (int i = 0; i < n; ++i) {
+      const double xm = b.x1 + (i + 0.5) * bw;
+      const double ya = s.yc - std::sqrt(s.r * s.r - (xm - s.xc) * (xm - s.xc));
+      const double ys = p.ground(xm);
+      const double W = bw * (crust.gamma * std::max(0.0, ys - std::max(y_if, ya)) +
+                             clay.gamma * std::max(0.0, std::min(y_if, ys) - ya));
+      const SoilStrength& base = ya >= y_if ? crust : clay;
+      in_crust += ya >= y_if;
+      const double t = std::tan(base.phi);
+      const double sa = (s.xc - xm) / s.r, ca = std::sqrt(1 - sa * sa);
+      lhs += W * sa;
+      rhs += (base.c * bw + W * t) / (ca + sa * t / b.fos);
+    }
+    EXPECT_NEAR(b.fos, rhs / lhs, 1e-6 * b.fos) << n;
+    if (n == 40) {
+      EXPECT_GT(in_crust, 0);  // the arc crosses the interface
+    }
+  }
+}
+
+TEST(SlopeStability, LayeredFosLiesBetweenItsMaterials) {
+  // Bishop's F rises with every slice's c and tan(phi) at equal weights, so a slope of a weak
+  // and a strong layer lies between the slope all weak and the slope all strong.
+  const SlopeProfile p = gl_profile();
+  const SoilStrength weak{8e3, deg(15), 20e3}, strong{25e3, deg(25), 20e3};
+  const double fw = search_critical_circle(p, weak.c, weak.phi, weak.gamma).best.fos;
+  const double fs = search_critical_circle(p, strong.c, strong.phi, strong.gamma).best.fos;
+  for (const auto& [lo, hi] : {std::pair{weak, strong}, std::pair{strong, weak}}) {
+    const FosSearchResult r = search_critical_circle(p, two_layers(p, lo, hi, 5.0));
+    ASSERT_TRUE(r.found);
+    std::printf("[layered] weak %.4f < layered %.4f < strong %.4f\n", fw, r.best.fos, fs);
+    EXPECT_GT(r.best.fos, fw * (1 + 1e-3));
+    EXPECT_LT(r.best.fos, fs * (1 - 1e-3));
+  }
 }

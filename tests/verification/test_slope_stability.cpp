@@ -266,7 +266,7 @@ TEST(FosCli, BadInputExitsTwoWithOneLine) {
     std::string args, expect;
   };
   const std::vector<Bad> bad = {
-      {"fos " + fluid, "has no <soil> material"},
+      {"fos " + fluid, "has no soil material"},
       {"fos " + kGlCase + " --srf 0", "option --srf: must be positive"},
       {"fos " + kGlCase + " --nslices many", "option --nslices: expected an integer"},
       {"fos " + kGlCase + " --sfr 2", "unknown option --sfr"},
