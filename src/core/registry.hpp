@@ -39,10 +39,18 @@ struct MaterialType {
   std::function<void(const std::vector<XmlElem>&, const Constants&, const std::string& integrator)> check_set;
 };
 
+// Where a module's hooks run in the step, among the modules of a case: every hook of a module
+// runs after the same hook of the modules of an earlier stage (run_driver orders them so).
+enum class ModuleStage {
+  Continuum,  // fluid, soil: their rates() write the reactions on solid particles
+  Bodies,     // rigid bodies: rates() sums the reactions the continuum has just written
+};
+
 struct ModuleType {
   std::string name;
   std::function<std::unique_ptr<Module<2>>()> make2;
   std::function<std::unique_ptr<Module<3>>()> make3;
+  ModuleStage stage = ModuleStage::Continuum;
 };
 
 class Registry {
@@ -57,6 +65,11 @@ class Registry {
   std::vector<std::string> material_tags() const;
   std::vector<std::string> module_names() const;
 
+  // The stage `name` declared (Continuum for a name this build lacks).
+  ModuleStage stage(const std::string& name) const {
+    const ModuleType* t = module(name);
+    return t ? t->stage : ModuleStage::Continuum;
+  }
   template <int D>
   std::unique_ptr<Module<D>> make(const std::string& name) const {
     const ModuleType* t = module(name);

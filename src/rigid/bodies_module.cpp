@@ -590,8 +590,10 @@ void register_rigid(Registry& r) {
                     false, false, {}, {}};
   rock.rigid_body = true;
   r.add(rock);
+  // Its rates() sums the reactions of the soil and fluid on the rocks' particles, so it runs
+  // after them.
   r.add(ModuleType{"rigid/bodies", [] { return std::make_unique<BodiesModule<2>>(); },
-                   [] { return std::make_unique<BodiesModule<3>>(); }});
+                   [] { return std::make_unique<BodiesModule<3>>(); }, ModuleStage::Bodies});
 }
 
 }  // namespace talus

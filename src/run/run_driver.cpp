@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -105,8 +106,7 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
     fill(*mod->group(), idx);
     sim.modules.push_back(std::move(mod));
   }
-  // Modules of solid materials (rigid/bodies) come after the continuum ones: their rates()
-  // sums the reactions that the continuum modules' rates() have just written.
+  // Modules of solid materials (rigid/bodies).
   std::set<std::string> solid_modules;
   for (std::size_t i : solids)
     if (!mats[gp.mat[i]].module.empty()) solid_modules.insert(mats[gp.mat[i]].module);
@@ -115,6 +115,11 @@ void load_particles(Simulation<D>& sim, const LoadedCase& lc) {
     if (!mod) throw InputError("module '" + name + "' is not part of this build");
     sim.modules.push_back(std::move(mod));
   }
+  // The step runs the modules in the order of their declared stage (ModuleStage: the bodies
+  // sum the reactions the continuum writes), by name within a stage.
+  std::stable_sort(sim.modules.begin(), sim.modules.end(), [&](const auto& a, const auto& b) {
+    return reg.stage(a->name()) < reg.stage(b->name());
+  });
 }
 
 // Bytes held by the particle columns of the solids and of every module's group.

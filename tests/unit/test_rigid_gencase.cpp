@@ -13,6 +13,7 @@
 #include "case/case_def.hpp"
 #include "case/particle_generator.hpp"
 #include "core/errors.hpp"
+#include "core/registry.hpp"
 #include "io/case_file.hpp"
 #include "test_helpers.hpp"
 
@@ -133,4 +134,18 @@ TEST(RigidGencase, CaseFileKeepsTheBodyTable) {
   EXPECT_EQ(b.vel, a.vel);
   EXPECT_EQ(b.omega, a.omega);
   EXPECT_EQ(lc.parts.body, g.body);
+}
+
+// The bodies module declares that it runs after the continuum modules (its rates() sums the
+// reactions they write); the run orders the modules by that stage, not by their place in a list.
+TEST(RigidGencase, BodiesModuleDeclaresItRunsAfterTheContinuum) {
+  const Registry& reg = Registry::instance();
+  ASSERT_NE(reg.module("rigid/bodies"), nullptr);
+  EXPECT_EQ(reg.stage("rigid/bodies"), ModuleStage::Bodies);
+  for (const std::string& name : reg.module_names()) {
+    if (name != "rigid/bodies") {
+      EXPECT_EQ(reg.stage(name), ModuleStage::Continuum) << name;
+    }
+  }
+  EXPECT_LT(reg.stage("soil/drucker-prager"), reg.stage("rigid/bodies"));
 }
