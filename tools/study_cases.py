@@ -23,7 +23,9 @@ The case (SI units, 2D plane strain, y up):
     the study) as closely as the lattice allows (study_cases.csv gives the ratio reached);
   - probes (sampled every 0.01 s): P1 on the slope top 0.5 m behind the crest edge, 0.5 m
     deep (horizontal displacement); P2 at the toe, 1 m inside the slope, 0.25 m above the base
-    (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil.
+    (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil. A
+    grid rock nearer than PROBE_GAP = 0.1 m to a probe is left out, so that no probe sits in a
+    rock (before, P1 of S45 and P2 of S35, S37.5 and S42.5 did at dp 0.05 m).
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
 Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
 across (docs/validation.md, "How small a rock the coupling resolves": a disc's drag is within
@@ -45,6 +47,10 @@ ROCK = '<rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" fricti
 SCHEMES = {"N": 0.0, "S": 0.2, "H": 0.4}
 ANGLES = [25 + 2.5 * k for k in range(9)]
 RATIO = 0.156
+# The least distance (m) from a rock's surface to a probe position (clear_of_probes): the
+# probe's particles (within 1.2 dp) are soil at both resolutions of the study, dp 0.1 and
+# 0.05 m. How near a rock a probe sits is otherwise left to the grid, as in a rock field.
+PROBE_GAP = 0.1
 MIN_ROCK_PARTICLES = 4   # particles across a rock that the coupling resolves (docstring)
 CREST, RUNOUT = 10.0, 25.0
 # The time integration: drift-kick-drift at CFL 0.4, half the steps of the symplectic scheme at
@@ -78,12 +84,19 @@ def inside_clear(x, y, a, H, theta_deg):
     return True
 
 
-def rock_grid(a, H, theta_deg, dp):
+def clear_of_probes(x, y, a, probes):
+    """Whether the square of side a centred at (x, y) keeps PROBE_GAP from every probe position
+    (along x or y): a probe must follow soil, not sit in a rock."""
+    c = a / 2 + PROBE_GAP - 1e-9  # a gap of exactly PROBE_GAP (to round-off) is kept
+    return all(abs(px - x) >= c or abs(py - y) >= c for px, py in probes)
+
+
+def rock_grid(a, H, theta_deg, dp, probes=()):
     """Rock centres on a square grid whose pitch gives the blending ratio; each rock is put on
     the lattice (its edges on multiples of dp), so a pitch that is not a multiple of dp makes
-    spacings that alternate by dp. Pitches from 0.85 to 1.15 times the ideal a / sqrt(ratio) are
-    tried; the one whose rocks cover the slope body closest to the ratio wins. Returns
-    (centres, ratio, pitch)."""
+    spacings that alternate by dp. A rock too near a probe is left out (clear_of_probes).
+    Pitches from 0.85 to 1.15 times the ideal a / sqrt(ratio) are tried; the one whose rocks
+    cover the slope body closest to the ratio wins. Returns (centres, ratio, pitch)."""
     area = 0.5 * (CREST + CREST + H / math.tan(math.radians(theta_deg))) * H
     x_toe = CREST + H / math.tan(math.radians(theta_deg))
     p0 = a / math.sqrt(RATIO)
@@ -95,7 +108,7 @@ def rock_grid(a, H, theta_deg, dp):
             for i in range(int(x_toe / p) + 1):
                 x = round((1.5 * a + i * p) / dp) * dp
                 y = round((1.5 * a + j * p) / dp) * dp
-                if inside_clear(x, y, a, H, theta_deg):
+                if inside_clear(x, y, a, H, theta_deg) and clear_of_probes(x, y, a, probes):
                     centres.append((x, y))
         r = len(centres) * a * a / area
         if best is None or abs(r - RATIO) < abs(best[1] - RATIO):
@@ -113,10 +126,10 @@ def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl
     base_end = x_toe + RUNOUT
     name = "%s%s" % (scheme, fmt(theta))
     a = SCHEMES[scheme]
-    rocks, ratio, pitch = ([], 0.0, 0.0) if a == 0 else rock_grid(a, H, theta, dp)
-    top = H + 2.0
     p1 = (CREST - 0.5, H - 0.5)
     p2 = (x_toe - 1.0, 0.25)
+    rocks, ratio, pitch = ([], 0.0, 0.0) if a == 0 else rock_grid(a, H, theta, dp, (p1, p2))
+    top = H + 2.0
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         '<!-- Earth-rock aggregate slope study, case %s: scheme %s (%s), slope angle %s deg, height %s m.'

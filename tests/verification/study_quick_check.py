@@ -4,7 +4,8 @@ tools/study_cases.py --quick, `talus sweep` with 2 workers, tools/study_figures.
 every case finished, that the results table has a row per case and every figure was written,
 and one physical property that holds already at 0.1 s: in each scheme the slope top (P1) moves
 more the steeper the slope (the elastic response to gravity; the failure itself needs the full
-study).
+study). Also, from the case files alone: in all 27 cases at dp 0.1 and 0.05 m, no probe lies
+within 0.1 m of a rock (tools/study_cases.py, PROBE_GAP), so every probe follows soil.
 
 --angles A,B,...: only those slope angles, each with the three schemes (3 x the number of angles
 cases); without it all 27 cases. CTest runs 25 and 45 deg in the release build (6 cases, every
@@ -14,13 +15,49 @@ all 27 took 247 s of the release run.
   study_quick_check.py TALUS_EXE [--keep DIR] [--angles 25,45]
 """
 import csv
+import glob
 import os
+import re
 import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+
+
+def probe_gaps(case_file):
+    """(probe, gap in m) for each probe of a study case: the least distance from its position to
+    a rock's square along x or y (negative inside a rock); no rocks: none."""
+    text = open(case_file).read()
+    boxes = [tuple(map(float, m)) for m in
+             re.findall(r'material="rock" name="r\d+" min="([-\d.]+) ([-\d.]+)" max="([-\d.]+) ([-\d.]+)"', text)]
+    out = []
+    for name, px, py in re.findall(r'<material name="(P\d)" pos="([-\d.]+) ([-\d.]+)"', text):
+        px, py = float(px), float(py)
+
+        def gap(b):
+            x0, y0, x1, y1 = b
+            dx, dy = max(x0 - px, 0, px - x1), max(y0 - py, 0, py - y1)
+            return max(dx, dy) if dx or dy else -min(px - x0, x1 - px, py - y0, y1 - py)
+        if boxes:
+            out.append((name, min(gap(b) for b in boxes)))
+    return out
+
+
+def probes_in_soil(work):
+    """The 27 cases at both resolutions of the study (dp 0.1 and 0.05 m): no probe within
+    PROBE_GAP (0.1 m) of a rock, so that each follows soil."""
+    problems = []
+    for dp in ("0.1", "0.05"):
+        d = os.path.join(work, "gaps_dp" + dp)
+        subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), d, "--dp", dp,
+                        "--allow-small-rocks"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for f in sorted(glob.glob(os.path.join(d, "*.xml"))):
+            for name, g in probe_gaps(f):
+                if g < 0.1 - 1e-9:
+                    problems.append(f"dp {dp}, {os.path.basename(f)}: {name} {g:.3f} m from a rock (< 0.1 m)")
+    return problems
 
 
 def main():
@@ -50,6 +87,7 @@ def main():
     for f in ("fig6_velocity.png", "fig7_p1_time.png", "fig8_r_angle.png", "geometry.png"):
         if not os.path.getsize(os.path.join(out, f)) > 10000:
             problems.append(f"{f} missing or empty")
+    problems += probes_in_soil(work)
     for s in "NSH":
         r1 = [float(x["P1_R"]) for x in sorted((x for x in rows if x["scheme"] == s), key=lambda x: float(x["angle_deg"]))]
         if any(b < a for a, b in zip(r1, r1[1:])):
