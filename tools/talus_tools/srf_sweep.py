@@ -40,7 +40,7 @@ import subprocess
 import sys
 
 from talus_tools import probes, run_summary
-from talus_tools.case_xml import CaseXmlError, set_attr
+from talus_tools.case_xml import CaseXmlError, set_attr, set_attr_all
 from talus_tools.errors import ReadError
 from talus_tools.paths import DEFAULT_TALUS
 
@@ -83,9 +83,10 @@ def run_one(args, xml, srf):
     tag = "srf_%.4f" % srf
     out = os.path.join(args.outdir, tag)
     os.makedirs(out, exist_ok=True)
-    text = set_attr(xml, "soil", "srf", "%.6g" % srf)
-    text = set_attr(text, "soil", "srf_from", "%.6g" % args.t0)
-    text = set_attr(text, "soil", "srf_ramp", "%.6g" % args.ramp)
+    # Every soil material of the case is reduced by the same factor.
+    text = set_attr_all(xml, "soil", "srf", "%.6g" % srf)
+    text = set_attr_all(text, "soil", "srf_from", "%.6g" % args.t0)
+    text = set_attr_all(text, "soil", "srf_ramp", "%.6g" % args.ramp)
     text = set_attr(text, "execution", "tmax", "%.6g" % (args.t0 + args.window))
     text = set_attr(text, "execution", "tout", "%.6g" % args.tout)
     if args.dp:
