@@ -22,16 +22,15 @@ Checks, each with its tolerance:
 Prints every figure; exits 1 if a check fails.
 """
 import argparse
-import json
 import math
 import os
 import subprocess
 import sys
-import tempfile
 
 from talus_tools import srf_sweep
 from talus_tools.paths import XML_CASES
 from talus_tools.tcases import tcase2
+from talus_tools.tcases.slope_checks import check_cli, talus_fos
 
 TOL_FOS = 0.10       # SPH FoS within 10 % of Bishop
 TOL_STAND = 0.02     # m, displacement after settling of the stable twin over 3 s
@@ -48,13 +47,6 @@ def run(talus, xml, out, tmax=None):
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
-def bishop(talus, xml, out):
-    js = os.path.join(out, "fos.json")
-    os.makedirs(out, exist_ok=True)
-    subprocess.run([talus, "fos", xml, "--json", js], check=True, stdout=subprocess.DEVNULL)
-    return js, json.load(open(js))["fos"]
-
-
 def min_gap(pos):
     best = math.inf
     for i in range(len(pos) - 1):
@@ -64,11 +56,7 @@ def min_gap(pos):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("talus")
-    ap.add_argument("--keep", help="run in this directory and keep it")
-    args = ap.parse_args()
-    work = args.keep or tempfile.mkdtemp(prefix="talus_tcase2_")
+    args, work = check_cli(__doc__, "talus_tcase2_")
     ok = True
 
     def check(cond, text):
@@ -81,7 +69,8 @@ def main():
     dp = 0.25
     fos = {}
     for h, xml in cases.items():
-        js, f = bishop(args.talus, xml, os.path.join(work, "H%d" % h))
+        js, fj = talus_fos(args.talus, xml, os.path.join(work, "H%d" % h))
+        f = fj["fos"]
         fos[h] = (js, f)
         print("Bishop FoS H = %d m: %.4f" % (h, f))
 

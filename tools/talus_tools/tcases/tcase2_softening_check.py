@@ -13,41 +13,27 @@ strictly between the residual and the peak Bishop FoS. Measured (docs/validation
 0.782 / 1.297, SPH 1.218 +- 0.006 (without softening 1.279); about 7 min on 2 cores.
 Exits 1 if the check fails.
 """
-import argparse
 import json
 import os
 import subprocess
 import sys
-import tempfile
 
 from talus_tools.case_xml import get_attr, set_attr
 from talus_tools.paths import XML_CASES
+from talus_tools.tcases.slope_checks import check_cli, talus_fos
 
 CASE = os.path.join(XML_CASES, "tcase2_cohesive_slope_H5_softening.xml")
 
 
-def bishop(talus, xml, out):
-    js = os.path.join(out, "fos.json")
-    subprocess.run([talus, "fos", xml, "--json", js], check=True, stdout=subprocess.DEVNULL)
-    return json.load(open(js))["fos"]
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("talus")
-    ap.add_argument("--keep", help="work in this directory and keep it")
-    args = ap.parse_args()
-    work = args.keep or tempfile.mkdtemp(prefix="talus_tcase2_soft_")
-    os.makedirs(work, exist_ok=True)
+    args, work = check_cli(__doc__, "talus_tcase2_soft_")
     text = open(CASE).read()
     residual = set_attr(set_attr(text, "soil", "c", get_attr(text, "soil", "c_res")),
                         "soil", "phi", get_attr(text, "soil", "phi_res"))
     res_xml = os.path.join(work, "residual.xml")
     open(res_xml, "w").write(residual)
-    os.makedirs(os.path.join(work, "peak"), exist_ok=True)
-    os.makedirs(os.path.join(work, "residual"), exist_ok=True)
-    f_peak = bishop(args.talus, CASE, os.path.join(work, "peak"))
-    f_res = bishop(args.talus, res_xml, os.path.join(work, "residual"))
+    f_peak = talus_fos(args.talus, CASE, os.path.join(work, "peak"))[1]["fos"]
+    f_res = talus_fos(args.talus, res_xml, os.path.join(work, "residual"))[1]["fos"]
     print("Bishop FoS: peak %.4f, residual %.4f" % (f_peak, f_res))
     sweep = os.path.join(work, "sweep")
     r = subprocess.run([sys.executable, "-m", "talus_tools.srf_sweep", CASE, "--talus", args.talus,
