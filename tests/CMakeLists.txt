@@ -226,6 +226,12 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase2_check
             $<TARGET_FILE:talus>)
   set_tests_properties(tcase2_cohesive_slope PROPERTIES LABELS validation)
+  # A two-layer slope (a crust over T-Case 2's clay): Bishop's layered FoS against a hand
+  # check, and the SPH strength-reduction FoS within 10 % of it (about 2 min).
+  add_test(NAME two_layer_slope
+    COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.two_layer_check
+            $<TARGET_FILE:talus>)
+  set_tests_properties(two_layer_slope PROPERTIES LABELS validation)
   # The stable slope with strain softening: its SPH FoS between Bishop's residual and peak
   # (a bisection, about 7 min).
   add_test(NAME tcase2_softening

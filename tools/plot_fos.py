@@ -179,10 +179,17 @@ def main():
     title = (f"{d.get('name', '')}: FoS = {d['fos']:.3f} (Bishop simplified"
              + (f", srf {srf:g}" if srf not in (None, 1) else "") + ")")
     ax.set_title(title, loc="left", fontsize=11)
-    info = (f"c = {inp.get('c_used', float('nan')) / 1e3:g} kPa, φ = {inp.get('phi_used_deg', float('nan')):.4g}°, "
-            f"γ = {inp.get('gamma', float('nan')) / 1e3:.4g} kN/m³\n"
-            f"centre ({xc:.2f}, {yc:.2f}) m, r = {r:.2f} m\n"
-            f"entry x = {entry[0]:.2f} m, exit x = {exit_[0]:.2f} m")
+    mats = inp.get("materials", [])
+    if len(mats) > 1:
+        # Layers: each material's reduced strength (talus fos divides c and tan(phi) by srf).
+        info = "".join(f"{m['name']}: c = {m['c'] / srf / 1e3:.4g} kPa, "
+                       f"φ = {np.degrees(np.arctan(np.tan(np.radians(m['phi_deg'])) / srf)):.4g}°, "
+                       f"γ = {m['gamma'] / 1e3:.4g} kN/m³\n" for m in mats)
+    else:
+        info = (f"c = {inp.get('c_used', float('nan')) / 1e3:g} kPa, φ = {inp.get('phi_used_deg', float('nan')):.4g}°, "
+                f"γ = {inp.get('gamma', float('nan')) / 1e3:.4g} kN/m³\n")
+    info += (f"centre ({xc:.2f}, {yc:.2f}) m, r = {r:.2f} m\n"
+             f"entry x = {entry[0]:.2f} m, exit x = {exit_[0]:.2f} m")
     ax.text(0.01, 0.97, info, transform=ax.transAxes, va="top", ha="left", fontsize=9,
             bbox=dict(boxstyle="round", facecolor="white", alpha=0.85, edgecolor="0.7"), zorder=6)
     ax.set_xlim(xlo, xhi)

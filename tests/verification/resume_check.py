@@ -3,7 +3,8 @@
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
 and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;
-DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up. The
+DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from;
+with two soil materials, each particle's material), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up. The
 "dkd" case is also resumed from its first snapshot, written before any step.
 
   resume_check.py TALUS_EXE [--seed N] [--cases dem,dem_dkd]
@@ -50,6 +51,9 @@ CASES = {
     # starts from (soil/acc, drho, dstress, lambda_dot, dt_stable), must resume too.
     "dem_dkd": ("rockfall_dem.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.5"',
                                      'tout="0.05"/>': 'tout="0.05" integrator="dkd"/>'}),
+    # Two soil materials (a crust over clay): each particle's material, and so its parameters
+    # and model, must come back from the snapshot.
+    "soil_layers": ("tcase2_two_layer_slope.xml", {'tmax="5.0" tout="0.25"': 'tmax="0.4" tout="0.05"'}),
 }
 # Cases also resumed from their first snapshot, which precedes any step: with "dkd" the rates
 # stored there were never computed, and the step must compute them first.
@@ -59,6 +63,7 @@ FIELDS = {
     "fluid": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "id")],
     "soil": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "id")],
     "soil_mu_i": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "id")],
+    "soil_layers": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "mat", "id")],
     "soil_hourglass": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "grad_v", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force")],
     "rock": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
