@@ -7,6 +7,7 @@
   probes       the header's columns in order, the values of the CSV, a torn last row left out
   bodies       every body of bodies.csv with as many rows as samples
   run_summary  steps, simulated time and particles as the last snapshot and case.h5 have them
+  profiles     velocity_profile's strip means and layer top on a made-up shear layer
   errors       a missing folder, a malformed run.json or a CSV that is not a probe file raise
                ReadError with one line naming the file
 
@@ -20,8 +21,9 @@ import sys
 import tempfile
 
 import h5py
+import numpy as np
 
-from talus_tools import ReadError, bodies, probes, run_summary, snapshots
+from talus_tools import ReadError, bodies, probes, run_summary, snapshots, velocity_profile
 from talus_tools.paths import XML_CASES
 
 DAMBREAK = """<?xml version="1.0"?>
@@ -53,6 +55,19 @@ def main():
         print(("PASS " if cond else "FAIL ") + text, flush=True)
         if not cond:
             failed.append(text)
+
+    # velocity_profile on a made-up strip: vx = y / 0.4 below y = 0.4, 1 above (a shear layer
+    # under a plug); particles outside the strip are left out.
+    ys = np.arange(0.0125, 1.0, 0.025)
+    pos = np.array([[x, y] for x in (20.9, 21.0, 21.1, 25.0) for y in ys])
+    vel = np.array([[min(y / 0.4, 1.0) if x < 24 else 9.0, 0.0] for x, y in pos])
+    rows = velocity_profile.profile(pos, vel, 21.0, 0.3, 0.05, 1.0)
+    check(len(rows) == 20 and all(n == 6 for _, n, _, _ in rows),
+          "velocity_profile: 20 bins of 6 particles in the strip")
+    check(abs(rows[2][2] - 0.3125) < 1e-12 and rows[-1][2] == 1.0,
+          "velocity_profile: bin means (%.4f at y 0.125, %.1f at the top)" % (rows[2][2], rows[-1][2]))
+    check(abs(velocity_profile.layer_top(rows) - 0.375) < 1e-12,
+          "velocity_profile: 90 %% of the plug at y = %.3f m (0.375)" % velocity_profile.layer_top(rows))
 
     work = tempfile.mkdtemp(prefix="talus_readers_")
     try:
