@@ -8,5 +8,5 @@ add_library(talus_soil_models STATIC soil_params.cpp soil_model.cpp models/built
             models/stress_update.cpp models/drucker_prager_models.cpp models/mu_i.cpp models/dp_softening.cpp)
 target_link_libraries(talus_soil_models PUBLIC talus_soil_laws)
 
-add_library(talus_module_soil STATIC soil_module.cpp)
+add_library(talus_module_soil STATIC soil_module.cpp soil_materials.cpp)
 target_link_libraries(talus_module_soil PUBLIC talus_soil_models)
