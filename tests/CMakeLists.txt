@@ -221,7 +221,7 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase1_check
             $<TARGET_FILE:talus> --dp 0.004 --integrator dkd)
   set_tests_properties(tcase1_collapse_dp4mm_dkd PROPERTIES LABELS validation)
-  # T-Case 2: the stable twin, the failing slope to 5 s, the SPH FoS within 10 % of Bishop.
+  # T-Case 2: the stable twin, the failing slope to 6 s, the SPH FoS within 10 % of Bishop.
   add_test(NAME tcase2_cohesive_slope
     COMMAND ${Python3_EXECUTABLE} -m talus_tools.tcases.tcase2_check
             $<TARGET_FILE:talus>)
