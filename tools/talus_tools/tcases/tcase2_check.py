@@ -9,8 +9,8 @@ Checks, each with its tolerance:
      of the damped settling (1 s) and 4 s is under 2 cm (the issue's figure); no particle is
      lost; no two particles closer than 0.5 dp (no clumping) at the end.
   2. hard case (H = 10 m, full strength) to 6 s: the run completes (no NaN guard), no particle
-     lost, all positions finite, it fails (the largest particle displacement over 1 m), the kinetic energy
-     never exceeds the potential energy released plus the settling stage's peak, and it is
+     lost, all positions finite, it fails (the largest particle displacement over 1 m), the
+     kinetic energy never exceeds the potential energy released plus the settling stage's peak, and it is
      below 1 % of its peak at 6 s (the slide has come to rest). With hourglass control the
      slide stops at about 5.1 s (KE/peak 1.1 % at 5 s, 5e-5 at 5.5 s), later than the 5 s this
      check allowed before the control.
