@@ -106,46 +106,19 @@ void SoilModule<D>::setup_materials(Simulation<D>& sim) {
     }
 }
 
-// sigma_v = rho0 g_v d at the depth d = z_top + dp/2 - z below the top of each lattice column
-// of soil, and sigma_h = K0 sigma_v in the other directions (plane strain: sigma_zz too). A
-// gravity tilted off the vertical axis adds the shear sigma_av = rho0 g_a d (a = x, y): the
-// exact equilibrium of a layer with a level top, d sigma_av / dz + rho0 g_a = 0 with no traction
-// at the top (an infinite slope with the axes along it). A state outside the cone is counted
-// (the first step returns it).
+// The geostatic start, down each lattice column of soil from its top z_top (the top particle
+// + dp/2): sigma_v = sum_k rho_k g_v t_k over the layers above plus rho g_v (z_top - z) in the
+// particle's own, with t_k the thickness of each material's run of particles (the interface
+// midway between the last particle of one material and the first of the next); sigma_h =
+// K0 sigma_v in the other directions (plane strain: sigma_zz too) with the particle's own K0.
+// One material: sigma_v = rho0 g_v d at the depth d. A gravity tilted off the vertical axis
+// adds the shear sigma_av = rho g_a d (a = x, y): the exact equilibrium of a layer with a level
+// top, d sigma_av / dz + rho g_a = 0 with no traction at the top (an infinite slope with the
+// axes along it). A material with k0="none" starts unstressed but still loads the layers below
+// it. A state outside the cone is counted (the first step returns it).
 template <int D>
 void SoilModule<D>::set_geostatic_stress(const Simulation<D>& sim) {
   // parse_soil has checked that gravity, if any, has a downward vertical component.
-  if (sim.gravity.norm() == 0) return;
-  const auto& x = g_.pos();
-  auto column = [&](const Vec<D>& xi) {
-    long key = static_cast<long>(std::floor(xi[0] / sim.dp));
-    if constexpr (D == 3) key = key * 2000003L + static_cast<long>(std::floor(xi[1] / sim.dp));
-    return key;
-  };
-  std::map<long, double> top;
-  for (const auto& xi : x) {
-    auto [it, fresh] = top.emplace(column(xi), xi[D - 1]);
-    if (!fresh) it->second = std::max(it->second, xi[D - 1]);
-  }
-  outside_cone_at_start_ = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double depth = top[column(x[i])] + 0.5 * sim.dp - x[i][D - 1];
-    const double sv = p_.rho * sim.gravity[D - 1] * depth, sh = p_.k0 * sv;
-    Sym3 s{{sh, sh, sh, 0, 0, 0}};
-    s.c[D - 1] = sv;
-    for (int a = 0; a < D - 1; ++a) s.c[kSymIndex[a][D - 1]] = p_.rho * sim.gravity[a] * depth;
-    stress_[i] = s;
-    if (soil::yield_f(s, dp_) > 1e-12 * (dp_.k_c + std::abs(s.trace()))) ++outside_cone_at_start_;
-  }
-}
-
-// Several materials: the same state, with the vertical stress the weight of the layers above,
-// sigma_v = sum_k rho_k g_v t_k over the lattice column (t_k the thickness of each material's
-// run of particles, the interface midway between the last particle of one material and the
-// first of the next), and sigma_h = K0 sigma_v with the particle's own K0. A material with
-// k0="none" starts unstressed but still loads the layers below it.
-template <int D>
-void SoilModule<D>::set_layered_geostatic_stress(const Simulation<D>& sim) {
   if (sim.gravity.norm() == 0) return;
   const auto& x = g_.pos();
   auto column = [&](const Vec<D>& xi) {
@@ -169,7 +142,9 @@ void SoilModule<D>::set_layered_geostatic_stress(const Simulation<D>& sim) {
       }
       const Material& m = mat_of(i);
       if (m.p.k0_mode == K0Mode::None) continue;
-      const Vec<D> w = above + (m.p.rho * (z_top - x[i][D - 1])) * sim.gravity;
+      const double depth = z_top - x[i][D - 1];
+      Vec<D> w;
+      for (int a = 0; a < D; ++a) w[a] = above[a] + m.p.rho * sim.gravity[a] * depth;
       const double sv = w[D - 1], sh = m.p.k0 * sv;
       Sym3 s{{sh, sh, sh, 0, 0, 0}};
       s.c[D - 1] = sv;
@@ -266,13 +241,11 @@ typename Module<D>::Figures SoilModule<D>::config_figures() const {
 
 template void SoilModule<2>::setup_materials(Simulation<2>&);
 template void SoilModule<2>::set_geostatic_stress(const Simulation<2>&);
-template void SoilModule<2>::set_layered_geostatic_stress(const Simulation<2>&);
 template void SoilModule<2>::log_config(std::ostream&) const;
 template void SoilModule<2>::log_material(std::ostream&, const Material&) const;
 template Module<2>::Figures SoilModule<2>::config_figures() const;
 template void SoilModule<3>::setup_materials(Simulation<3>&);
 template void SoilModule<3>::set_geostatic_stress(const Simulation<3>&);
-template void SoilModule<3>::set_layered_geostatic_stress(const Simulation<3>&);
 template void SoilModule<3>::log_config(std::ostream&) const;
 template void SoilModule<3>::log_material(std::ostream&, const Material&) const;
 template Module<3>::Figures SoilModule<3>::config_figures() const;

@@ -114,10 +114,7 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     std::fill(eps_p_.begin(), eps_p_.end(), 0.0);
     for (auto& m : gradv_) m.fill(0.0);
     std::fill(stress_.begin(), stress_.end(), Sym3{});
-    if (multi_)
-      set_layered_geostatic_stress(sim);
-    else if (p_.k0_mode != K0Mode::None)
-      set_geostatic_stress(sim);
+    set_geostatic_stress(sim);
   }
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
 }
@@ -182,9 +179,6 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
   const bool wall_shear = p_.wall_shear;
-  // Several materials: the wall's density is the soil's around it, sum rho0 W / sum W.
-  const bool multi = multi_;
-  const std::uint8_t* lm = lmat_.data();
   // The fit along the wall needs its offsets to spread by at least 0.2 h (a kernel holds
   // about h / dp particles each side of the wall particle along it).
   const double min_var = 0.04 * sim.h * sim.h;
@@ -194,7 +188,6 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
     double sw = 0;
     Sym3 ss;
     Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero(), sd = Vec<D>::Zero();
-    double srho = 0;
     // The moments of the stress fit along the wall (soil/wall_shear.hpp), when it is on.
     Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
     std::array<Vec<D>, 6> ssd;
@@ -207,7 +200,6 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         const double W = kernel.W(std::sqrt(r2));
         sw += W;
         sv += W * v[f];
-        if (multi) srho += W * mats_[lm[f]].p.rho;
         if constexpr (!kStress) continue;
         ss = add_scaled(ss, W, sig[f]);
         srr += (rho[f] * W) * dx;
@@ -219,7 +211,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       }
     });
     wsum[w] = sw;
-    rho_s[w] = multi && sw > 0 ? srho / sw : p_.rho;
+    rho_s[w] = p_.rho;
     if (sw > 0) {
       // The velocity the soil sees: the extrapolated soil velocity v_s = sum v W / sum W
       // mirrored in the wall: all of it reversed relative to the wall for no-slip (Adami Eq. 22,

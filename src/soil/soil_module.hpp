@@ -103,8 +103,7 @@ class SoilModule final : public Module<D> {
   // Bonet & Lok 1999: corr_ and corr_s_ from the current positions (gradient_correction).
   template <class K, class P>
   void correction_with(Simulation<D>& sim, const K& kernel, const P& per);
-  void set_geostatic_stress(const Simulation<D>& sim);
-  void set_layered_geostatic_stress(const Simulation<D>& sim);
+  void set_geostatic_stress(const Simulation<D>& sim);  // one material or several in layers
   // The case's <soil> materials: parsed, checked for the settings they must share, and the
   // pair coefficients mixed.
   void setup_materials(Simulation<D>& sim);
