@@ -1,5 +1,6 @@
 """What the slope checks (tcase2_check, tcase2_softening_check, two_layer_check) share: Bishop's
-factor of safety from `talus fos --json`, and their command line (TALUS_EXE [--keep DIR])."""
+factor of safety from `talus fos --json`, their command line (TALUS_EXE [--keep DIR]) and their
+PASS/FAIL lines (Checks)."""
 import argparse
 import json
 import os
@@ -26,3 +27,14 @@ def check_cli(doc, prefix):
     work = args.keep or tempfile.mkdtemp(prefix=prefix)
     os.makedirs(work, exist_ok=True)
     return args, work
+
+
+class Checks:
+    """check(cond, text) prints a PASS or FAIL line; check.ok stays True until one fails."""
+
+    def __init__(self):
+        self.ok = True
+
+    def __call__(self, cond, text):
+        print(("PASS " if cond else "FAIL ") + text, flush=True)
+        self.ok = self.ok and bool(cond)

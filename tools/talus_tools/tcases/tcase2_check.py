@@ -30,7 +30,7 @@ import sys
 from talus_tools import srf_sweep
 from talus_tools.paths import XML_CASES
 from talus_tools.tcases import tcase2
-from talus_tools.tcases.slope_checks import check_cli, talus_fos
+from talus_tools.tcases.slope_checks import Checks, check_cli, talus_fos
 
 TOL_FOS = 0.10       # SPH FoS within 10 % of Bishop
 TOL_STAND = 0.02     # m, displacement after settling of the stable twin over 3 s
@@ -57,12 +57,7 @@ def min_gap(pos):
 
 def main():
     args, work = check_cli(__doc__, "talus_tcase2_")
-    ok = True
-
-    def check(cond, text):
-        nonlocal ok
-        print(("PASS " if cond else "FAIL ") + text, flush=True)
-        ok = ok and bool(cond)
+    check = Checks()
 
     cases = {h: os.path.join(XML_CASES, n) for h, n in
              ((10, "tcase2_cohesive_slope.xml"), (5, "tcase2_cohesive_slope_H5.xml"))}
@@ -115,7 +110,7 @@ def main():
                   "%.2e m/s, threshold 1e-2)" % (h, srf, factor, "fails" if r["failed"] else "stands",
                                                  r["end_speed"]))
     print("work directory: %s" % work)
-    sys.exit(0 if ok else 1)
+    sys.exit(0 if check.ok else 1)
 
 
 if __name__ == "__main__":

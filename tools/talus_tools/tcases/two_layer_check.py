@@ -36,7 +36,7 @@ import numpy as np
 
 from talus_tools import srf_sweep
 from talus_tools.paths import XML_CASES
-from talus_tools.tcases.slope_checks import check_cli, talus_fos
+from talus_tools.tcases.slope_checks import Checks, check_cli, talus_fos
 
 CASE = os.path.join(XML_CASES, "tcase2_two_layer_slope.xml")
 Y_INTERFACE = 4.0     # m, clay below, crust above (the case's polygons)
@@ -87,12 +87,7 @@ def with_polygon_material(text, old, new):
 
 def main():
     args, work = check_cli(__doc__, "talus_two_layer_")
-    ok = True
-
-    def check(cond, text):
-        nonlocal ok
-        print(("PASS " if cond else "FAIL ") + text, flush=True)
-        ok = ok and bool(cond)
+    check = Checks()
 
     # 1. Bishop, layered, against the hand check.
     _, js = talus_fos(args.talus, CASE, os.path.join(work, "layered"))
@@ -129,7 +124,7 @@ def main():
         check(r["failed"] == want_fail, "SRF %.4f (%.2f x Bishop) %s (crest speed over 4-5 s %.2e m/s, "
               "threshold 1e-2)" % (srf, factor, "fails" if r["failed"] else "stands", r["end_speed"]))
     print("work directory: %s" % work)
-    sys.exit(0 if ok else 1)
+    sys.exit(0 if check.ok else 1)
 
 
 if __name__ == "__main__":
