@@ -8,6 +8,10 @@
   bodies       every body of bodies.csv with as many rows as samples
   run_summary  steps, simulated time and particles as the last snapshot and case.h5 have them
   profiles     velocity_profile's strip means and layer top on a made-up shear layer
+  slope_measures  the slope study's soil measures on a made-up snapshot with known answers (a
+               rigid block sliding 1 m over a plane, the soil below still, a stray particle and
+               two rocks): window means and counts, run-out, displaced area, slip depth; rocks
+               left out, windows on the initial positions; the geometry of the study's cases
   errors       a missing folder, a malformed run.json or a CSV that is not a probe file raise
                ReadError with one line naming the file
 
@@ -23,7 +27,7 @@ import tempfile
 import h5py
 import numpy as np
 
-from talus_tools import ReadError, bodies, probes, run_summary, snapshots, velocity_profile
+from talus_tools import ReadError, bodies, probes, run_summary, slope_measures, snapshots, velocity_profile
 from talus_tools.paths import XML_CASES
 
 DAMBREAK = """<?xml version="1.0"?>
@@ -45,6 +49,142 @@ DAMBREAK = """<?xml version="1.0"?>
   </probes>
 </talus>
 """
+
+
+def write_snapshot(path, time, groups):
+    """A snapshot in the layout of parts/part_NNNN.h5 (docs/case-format.md, "Output"): root
+    attributes, one group per name with the core columns, `count` and `fields`; GROUPS maps a
+    name to {column: array} (pos and disp n x 2, written n x 3 with z = 0)."""
+    with h5py.File(path, "w") as f:
+        f.attrs.update({"format": np.bytes_(b"talus-snapshot"), "format_version": 1, "time": time,
+                        "step": int(round(time * 1000)), "dt": 1e-3, "dim": 2, "removed": 0,
+                        "groups": np.bytes_(",".join(groups).encode())})
+        for name, cols in groups.items():
+            n = len(cols["pos"])
+            full = {"vel": np.zeros((n, 3)), "rho": np.full(n, 1800.0), "mass": np.full(n, 18.0),
+                    "mat": np.zeros(n, np.uint32), "cell": np.arange(n, dtype=np.uint32)}
+            for c, a in cols.items():
+                a = np.asarray(a)
+                full[c] = np.hstack([a, np.zeros((n, 1))]) if a.ndim == 2 and a.shape[1] == 2 else a
+            g = f.create_group(name)
+            g.attrs.update({"count": n, "fields": np.bytes_(",".join(c for c in full if c != "pos").encode())})
+            for c, a in full.items():
+                g.create_dataset(c, data=a)
+
+
+def slope_measures_checks(check, work):
+    """slope_measures on a made-up run in WORK with answers by hand. dp 0.1 m; a 45 deg slope of
+    height H = 2 m, crest edge at x = 1, toe at x_toe = 3; soil particles at the cell centres
+    ((i + 1/2) dp, (j + 1/2) dp) strictly inside it (i + j <= 28: the lattice leaves out the
+    half cells on the face). At t = 1 s every particle above the plane y = 0.5 m (rows j >= 5)
+    has moved by u = (1, 0) m, the rest is still, and one particle of the block, (0.05, 1.95),
+    was thrown to (20, 0.05). Rock A (2 x 2 particles, still) replaces four soil particles
+    below the plane at x 1.45-1.55, y 0.25-0.35; rock B (2 x 2, moved by 1 m) lies on the base
+    in front of the soil at x 3.55-3.65. The rock group also gets a `disp` (real snapshots have
+    none) so that a reader that took every group's disp would count the rocks and fail.
+    Probe points: P1 = (0.5, 1.5), 0.5 m behind the crest edge and deep, in the block; a P2 at
+    (1.5, 0.5), on the plane."""
+    tol = 1e-9
+    dp, H, x_toe, y_s = 0.1, 2.0, 3.0, 0.5
+    rock_a = {(14, 2), (15, 2), (14, 3), (15, 3)}
+    ij = [(i, j) for j in range(20) for i in range(30) if i + j <= 28 and (i, j) not in rock_a]
+    pos0 = np.array([((i + 0.5) * dp, (j + 0.5) * dp) for i, j in ij])
+    disp = np.where(pos0[:, 1:2] > y_s, [[1.0, 0.0]], [[0.0, 0.0]])
+    stray = ij.index((0, 19))
+    disp[stray] = (20.0 - 0.05, 0.05 - 1.95)
+    pos = pos0 + disp
+    ra = np.array([((i + 0.5) * dp, (j + 0.5) * dp) for i, j in sorted(rock_a)])
+    rb = np.array([(x, y) for x in (3.55, 3.65) for y in (0.05, 0.15)])
+    rocks = {"pos": np.vstack([ra, rb]), "disp": np.vstack([np.zeros((4, 2)), np.tile([1.0, 0.0], (4, 1))]),
+             "id": np.arange(len(ij), len(ij) + 8, dtype=np.uint32), "body": np.repeat([0, 1], 4).astype(np.int32)}
+    run = os.path.join(work, "slope_measures_run")
+    os.makedirs(os.path.join(run, "parts"))
+    ids = np.arange(len(ij), dtype=np.uint32)
+    write_snapshot(os.path.join(run, "parts", "part_0000.h5"), 0.0,
+                   {"soil": {"pos": pos0, "disp": np.zeros_like(pos0), "id": ids},
+                    "rock": dict(rocks, pos=np.vstack([ra, rb - (1.0, 0.0)]), disp=np.zeros((8, 2)))})
+    write_snapshot(os.path.join(run, "parts", "part_0001.h5"), 1.0,
+                   {"soil": {"pos": pos, "disp": disp, "id": ids}, "rock": rocks})
+    with h5py.File(os.path.join(run, "case.h5"), "w") as f:
+        f.attrs.update({"format": np.bytes_(b"talus-case"), "dp": dp, "dim": 2})
+    geo = slope_measures.Geometry((0.5, 1.5), (1.5, 0.5), x_toe, H, dp)
+
+    m = slope_measures.read_run(run, geo, time=0.8)
+    check(m["time_s"] == 1.0 and m["snapshot"].endswith("part_0001.h5"),
+          "slope_measures: the snapshot nearest t = 0.8 s is part_0001 (t = %g s)" % m["time_s"])
+    # P1's window: the 80 cell centres within 5 dp of a cell corner (20 per quadrant), all in the
+    # block, so u = (1, 0) exactly. On the final positions it would hold none (the block has
+    # moved 1 m away from x < 1), and its count would be 0.
+    check(m["P1w_n"] == 80 and abs(m["P1w_ux"] - 1) < tol and abs(m["P1w_uy"]) < tol and abs(m["P1w_R"] - 1) < tol,
+          "slope_measures: P1 window n = %d (80), u = (%.6f, %.6f), R = %.6f (1, 0; 1) +- %g"
+          % (m["P1w_n"], m["P1w_ux"], m["P1w_uy"], m["P1w_R"], tol))
+    # P2's window: 80 cells, 40 above the plane (moved) and 40 below less rock A's 4, so n = 76
+    # and ux = 40/76; with the rocks it would be n = 80 and ux = 0.5.
+    check(m["P2w_n"] == 76 and abs(m["P2w_ux"] - 40 / 76) < tol and abs(m["P2w_uy"]) < tol
+          and abs(m["P2w_R"] - 40 / 76) < tol,
+          "slope_measures: P2 window n = %d (76, rock A left out), ux = %.6f (40/76 = %.6f) +- %g"
+          % (m["P2w_n"], m["P2w_ux"], 40 / 76, tol))
+    # Run-out: the block's front rows end at x = 3.35, 3.25, 3.15 (rows 5, 6, 7: 1, 2, 3 cells
+    # at or beyond those x); with the stray particle at x = 20 the sixth farthest particle
+    # (k = 0.05 / dp^2 = 5 ahead of it) is at 3.15: run-out 0.15 m, as it is without the stray.
+    # Rock B counted would give 3.35 (0.35 m); the farthest particle alone would give 17 m.
+    check(abs(m["runout_m"] - 0.15) < tol,
+          "slope_measures: run-out %.6f m (0.15) +- %g, the stray particle at x = 20 and rock B left out"
+          % (m["runout_m"], tol))
+    # The front advanced from 2.65 (t = 0, below) to 3.15: 0.5 m.
+    check(abs(m["front_advance_m"] - 0.5) < tol,
+          "slope_measures: front advance %.6f m (0.5) +- %g" % (m["front_advance_m"], tol))
+    check(abs(slope_measures.runout(np.delete(pos, stray, axis=0), x_toe, dp) - 0.15) < tol,
+          "slope_measures: run-out without the stray particle the same, 0.15 m")
+    # Displaced area: the soil above the plane, 1 x 1.5 m of crest and the face's triangle of
+    # 1.5 x 1.5 / 2 m, less the 15 half cells the lattice leaves on the face: 2.625 - 0.075 =
+    # 2.55 m^2 (255 particles); rock B counted would give 2.59.
+    check(abs(m["displaced_area_m2"] - 2.55) < tol,
+          "slope_measures: displaced area %.6f m^2 (2.55) +- %g" % (m["displaced_area_m2"], tol))
+    # Slip depth below P1: the lowest moved cell centre within 0.25 m of x = 0.5 is at y = 0.55,
+    # so H - 0.55 + dp/2 = 1.5 m = H - y_s. On final positions the column would hold no moved
+    # particle (0).
+    check(abs(m["slip_depth_m"] - 1.5) < tol,
+          "slope_measures: slip depth below P1 %.6f m (1.5) +- %g" % (m["slip_depth_m"], tol))
+    # The checks above can fail: with the rocks taken as soil, or the windows and the column on
+    # the final positions, the same measures miss the hand values.
+    w = slope_measures.measures(np.vstack([pos, rocks["pos"]]), np.vstack([disp, rocks["disp"]]), geo)
+    fin = (slope_measures.window_mean(pos, disp, geo.p1)[3], slope_measures.slip_depth(pos, disp, 0.5, H, dp))
+    check(w["P2w_n"] == 80 and abs(w["P2w_ux"] - 0.5) < tol and abs(w["runout_m"] - 0.35) < tol
+          and abs(w["displaced_area_m2"] - 2.59) < tol and fin == (0, 0.0),
+          "slope_measures: controls: rocks as soil give P2 n = %d, ux = %.4f, run-out %.4f m, area %.4f m^2 "
+          "(80, 0.5, 0.35, 2.59); final positions give P1 n = %d and slip depth %g (0, 0)"
+          % (w["P2w_n"], w["P2w_ux"], w["runout_m"], w["displaced_area_m2"], fin[0], fin[1]))
+    m0 = slope_measures.read_run(run, geo, time=0.2)
+    # At t = 0 the toe's wedge of the lattice: 2.85 (row 0), 2.75 (rows 0, 1), 2.65 (rows 0-2):
+    # the sixth farthest at 2.65, run-out -0.35 m; nothing moved.
+    check(m0["time_s"] == 0.0 and m0["P1w_R"] == 0 and m0["displaced_area_m2"] == 0 and m0["slip_depth_m"] == 0
+          and abs(m0["runout_m"] + 0.35) < tol,
+          "slope_measures: at t = 0 nothing moved and the run-out is %.6f m (-0.35)" % m0["runout_m"])
+    # The pure functions: R is |mean u|, not the mean |u|; the threshold counts |u| >= U_MOVED.
+    r = slope_measures.window_mean(np.zeros((2, 2)), np.array([[1.0, 0.0], [-1.0, 0.0]]), (0.0, 0.0))
+    check(r == (0.0, 0.0, 0.0, 2), "slope_measures: R of two opposite displacements is 0: %s" % (r,))
+    a = slope_measures.displaced_area(np.array([[0.4999, 0.0], [0.0, 0.5], [0.3, -0.4]]), 1.0)
+    check(slope_measures.U_MOVED == 0.5 and a == 2.0,
+          "slope_measures: |u| of 0.4999, 0.5 and 0.5 m: %g counted (2, U_MOVED 0.5 m)" % a)
+    try:
+        slope_measures.read_run(run, geo._replace(dp=0.05), time=1.0)
+        check(False, "slope_measures: a case file of another dp: no ReadError")
+    except ReadError as e:
+        check("case.h5" in str(e), "slope_measures: a case file of another dp: %s" % e)
+
+    # The geometry of the study's cases, from the case file and from study_cases.py alike.
+    import study_cases
+    for scheme, angle, dp_case in (("N", 45.0, 0.05), ("H", 27.5, 0.1)):
+        name, xml = study_cases.case_xml(scheme, angle, 12.0, dp_case, 5.0, 0.25, 0.01)[:2]
+        path = os.path.join(work, name + ".xml")
+        open(path, "w").write(xml)
+        g, s = slope_measures.geometry_from_xml(path), slope_measures.study_geometry(angle, 12.0, dp_case)
+        x_toe_case = study_cases.CREST + 12.0 / np.tan(np.radians(angle))
+        same = all(abs(a - b) < 1e-6 for a, b in zip(np.hstack([g.p1, g.p2, g[2:]]), np.hstack([s.p1, s.p2, s[2:]])))
+        check(same and abs(g.x_toe - x_toe_case) < 1e-6 and abs(g.p2[0] - (x_toe_case - 1)) < 1e-6
+              and g.p2[1] == 0.25 and g.p1 == (study_cases.CREST - 0.5, 11.5) and g.H == 12.0 and g.dp == dp_case,
+              "slope_measures: geometry of %s: P1 %s, P2 %s, toe %.6f, H %g, dp %g" % (name, g.p1, g.p2, g.x_toe, g.H, g.dp))
 
 
 def main():
@@ -71,6 +211,8 @@ def main():
 
     work = tempfile.mkdtemp(prefix="talus_readers_")
     try:
+        slope_measures_checks(check, work)
+
         case = os.path.join(work, "small.xml")
         open(case, "w").write(DAMBREAK)
         db, rd = os.path.join(work, "db"), os.path.join(work, "rd")

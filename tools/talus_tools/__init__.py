@@ -7,7 +7,8 @@ use them. The readers:
   run_summary   run.json, the run's machine-readable summary beside run.log
 
 and beside them case_xml (variants of a case's XML text), srf_sweep (the factor of safety by
-strength reduction), footing and column_phi30 (the cases that a bench and a test share), and
+strength reduction), footing and column_phi30 (the cases that a bench and a test share), slope_measures (the slope
+study's soil measures: window probes, run-out, area slid, slip depth), and
 tcases/ (T-Cases 1 and 2: their analyses, benches and checks).
 
 `tools/setup.sh` installs the package in place (pip install -e); the tests run it from the tree

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""The slope study's soil measures (tools/talus_tools/slope_measures.py) of every finished case
+of a `talus sweep`, beside the material probes P1 and P2:
+
+  PYTHONPATH=tools tools/study_measures.py CASES_DIR SWEEP_OUT [--time 5] [--out FILE]
+
+CASES_DIR is the directory of tools/study_cases.py (its study_cases.csv and NAME.xml), SWEEP_OUT
+the sweep's output (SWEEP_OUT/NAME/parts/part_NNNN.h5, probes.csv). A case is finished when
+SWEEP_OUT/NAME/sweep.done exists; the others are listed and left out. For each finished case
+it reads the snapshot whose time is nearest --time (and says which time it used) and writes
+one row of FILE (default SWEEP_OUT/study_measures.csv):
+
+  case, scheme, angle_deg, dp, time_s,
+  P1w_ux, P1w_uy, P1w_R, P1w_n, P2w_ux, P2w_uy, P2w_R, P2w_n   window probes (m; particles)
+  runout_m, front_advance_m                                    toe run-out, its advance since t = 0
+  displaced_area_m2, slip_depth_m                              area slid, slip depth below P1
+  P1_R, P2_R                                                   the material probes (probes.csv)
+                                                               at the sample nearest time_s
+
+The geometry (P1, P2, toe, H, dp) is read from each case file. Prints the table. Errors print
+one line to stderr and exit 1. numpy and h5py only.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+
+from talus_tools import ReadError
+from talus_tools import probes as probes_csv
+from talus_tools import slope_measures as sm
+
+HEADER = ["case", "scheme", "angle_deg", "dp", "time_s"] + list(sm.COLUMNS) + ["P1_R", "P2_R"]
+
+
+def fail(msg):
+    print(f"study_measures.py: error: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def fmt(v):
+    if isinstance(v, (int, np.integer)):
+        return "%d" % v
+    return "%.6g" % v
+
+
+def material_probes(run_dir, t):
+    """(P1_R, P2_R, sample time) of run_dir/probes.csv at the sample nearest t."""
+    path = os.path.join(run_dir, "probes.csv")
+    cols = probes_csv.read(path)
+    k = int(np.argmin(np.abs(cols["time"] - t)))
+    return (float(probes_csv.column(cols, "P1.R", path)[k]), float(probes_csv.column(cols, "P2.R", path)[k]),
+            float(cols["time"][k]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("cases")
+    ap.add_argument("sweep")
+    ap.add_argument("--time", type=float, default=5.0)
+    ap.add_argument("--out")
+    args = ap.parse_args()
+    for d in (args.cases, args.sweep):
+        if not os.path.isdir(d):
+            fail(f"{d}: no such directory")
+    meta_path = os.path.join(args.cases, "study_cases.csv")
+    if not os.path.exists(meta_path):
+        fail(f"{meta_path}: missing (write the cases with tools/study_cases.py)")
+    with open(meta_path, newline="") as f:
+        meta = list(csv.DictReader(f))
+    if not meta or any(k not in meta[0] for k in ("case", "scheme", "angle_deg")):
+        fail(f"{meta_path}: not a study case list (columns case, scheme, angle_deg)")
+    out = args.out or os.path.join(args.sweep, "study_measures.csv")
+
+    rows, table, unfinished = [], [], []
+    for m in meta:
+        c = m["case"]
+        run_dir = os.path.join(args.sweep, c)
+        if not os.path.exists(os.path.join(run_dir, "sweep.done")):
+            unfinished.append(c)
+            continue
+        try:
+            geo = sm.geometry_from_xml(os.path.join(args.cases, c + ".xml"))
+            v = sm.read_run(run_dir, geo, args.time)
+            p1r, p2r, tp = material_probes(run_dir, v["time_s"])
+        except ReadError as e:
+            fail(str(e))
+        if abs(tp - v["time_s"]) > 0.02:
+            print(f"study_measures.py: warning: {c}: probes.csv's nearest sample is at t = {tp:g} s, "
+                  f"the snapshot at {v['time_s']:g} s", file=sys.stderr)
+        print(f"{c}: t = {v['time_s']:g} s ({os.path.basename(v['snapshot'])}, nearest to --time {args.time:g})")
+        vals = [c, m["scheme"], m["angle_deg"], fmt(geo.dp), fmt(v["time_s"])] + \
+               [fmt(v[k]) for k in sm.COLUMNS] + [fmt(p1r), fmt(p2r)]
+        rows.append(vals)
+        table.append((c, v, p1r, p2r))
+    if not rows:
+        fail(f"{args.sweep}: no finished case (no NAME/sweep.done)")
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    with open(out, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(HEADER)
+        w.writerows(rows)
+
+    print("%-7s %6s %8s %8s %5s %8s %8s %5s %8s %8s %9s %7s" % (
+        "case", "t", "P1w_R", "P1_R", "P1w_n", "P2w_R", "P2_R", "P2w_n", "runout", "advance", "area_m2", "slip"))
+    for c, v, p1r, p2r in table:
+        print("%-7s %6g %8.4f %8.4f %5d %8.4f %8.4f %5d %8.3f %8.3f %9.2f %7.3f" % (
+            c, v["time_s"], v["P1w_R"], p1r, v["P1w_n"], v["P2w_R"], p2r, v["P2w_n"], v["runout_m"],
+            v["front_advance_m"], v["displaced_area_m2"], v["slip_depth_m"]))
+    if unfinished:
+        print("not finished (no sweep.done), left out: " + ", ".join(unfinished))
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
