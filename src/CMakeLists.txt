@@ -9,12 +9,6 @@ target_include_directories(talus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tinyxml2::tinyxml2)
 target_compile_definitions(talus_core PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 
-# Pure rigid-body laws (mass properties, rigid motion; src/rigid/README.md), built whatever
-# TALUS_MODULES says: the unit tests use them, and the rigid/bodies module will link them.
-add_library(talus_rigid_laws STATIC rigid/mass_properties.cpp rigid/rigid_motion.cpp
-  rigid/body_shape.cpp rigid/contact_law.cpp rigid/dem_contacts.cpp rigid/prescribed_motion.cpp)
-target_link_libraries(talus_rigid_laws PUBLIC talus_core)
-
 # Physics modules: each directory builds talus_module_<name> and defines register_<name>().
 set(_register_decls "")
 set(_register_calls "")
@@ -41,7 +35,7 @@ add_library(talus_lib STATIC
   post/vtk_export.cpp
   post/slope_stability.cpp)
 target_include_directories(talus_lib PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(talus_lib PUBLIC talus_core talus_rigid_laws ${HDF5_C_LIBRARIES} EXPAT::EXPAT
+target_link_libraries(talus_lib PUBLIC talus_core ${HDF5_C_LIBRARIES} EXPAT::EXPAT
                       PRIVATE nlohmann_json::nlohmann_json)
 # The build that run.json names: the commit when CMake configured the build (none outside git),
 # the build type and the compiler. Only run_summary.cpp sees them, so a new commit rebuilds one file.

@@ -27,10 +27,9 @@ talus_gtest(unit_tests unit
   unit/test_run_summary.cpp
   unit/test_simulation_guard.cpp
   unit/test_slope_stability.cpp
-  unit/test_rigid_body.cpp
-  unit/test_prescribed_motion.cpp
-  unit/test_dem_laws.cpp
-  unit/test_sph_terms.cpp)
+  unit/test_sph_terms.cpp
+  unit/test_sym_tensor.cpp
+  unit/test_wall_extrapolation.cpp)
 target_link_libraries(unit_tests PRIVATE nlohmann_json::nlohmann_json)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
@@ -38,7 +37,8 @@ if("soil" IN_LIST TALUS_MODULES)
     unit/test_soil_models.cpp unit/test_strain_softening.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)
-  target_sources(unit_tests PRIVATE unit/test_rigid_gencase.cpp)
+  target_sources(unit_tests PRIVATE unit/test_rigid_body.cpp unit/test_prescribed_motion.cpp unit/test_dem_laws.cpp
+    unit/test_rigid_gencase.cpp)
 endif()
 
 talus_gtest(verification_tests verification
@@ -58,6 +58,12 @@ if("soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
     verification/test_prescribed_motion_run.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)
+  # A build without the rigid module has no rigid-body code: builds one beside this one (some
+  # 5 minutes on 2 cores, so in the long label) and checks its modules, symbols and bad input.
+  add_test(NAME build_without_rigid
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verification/build_without_rigid_check.sh
+            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/without_rigid)
+  set_tests_properties(build_without_rigid PROPERTIES LABELS long)
   # DEM contacts: impact restitution, friction on a tilted wall, sliding, a stack, a collision.
   target_sources(verification_tests PRIVATE verification/test_dem_contacts.cpp)
 endif()
@@ -77,7 +83,8 @@ add_test(NAME bad_input_corpus
           $<TARGET_FILE:talus> ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/cases)
 set_tests_properties(bad_input_corpus PROPERTIES LABELS unit)
 # The readers of tools/talus_tools (snapshots, probes, bodies, run.json) on a short fluid run
-# and the rock drop: the order, the values, the one-line errors (a few seconds).
+# and the rock drop: the order, the values, the one-line errors; the slope study's soil
+# measures on a made-up snapshot with known answers (a few seconds).
 if("fluid" IN_LIST TALUS_MODULES AND "soil" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
   add_test(NAME talus_tools_readers
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/unit/talus_tools_readers_check.py

@@ -73,7 +73,7 @@ void read_materials(const XmlElem& e, CaseDef& cd) {
     md.tag = type->tag;
     md.module = type->module;
     md.kind = type->kind;
-    md.rigid_body = type->rigid_body;
+    md.rigid_body = static_cast<bool>(type->body_mass);
     md.density = type->parse(m, cd.constants);
     md.elem = m.raw();
     md.file = cd.file;

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
-#include "rigid/mass_properties.hpp"
+#include "core/registry.hpp"
 
 namespace talus {
 
@@ -175,31 +175,6 @@ void check_generated(const CaseDef& cd, GeneratedParticles& out) {
                              std::to_string(static_cast<int>(std::ceil(support / cd.constants.dp - 1e-9))) + ")");
 }
 
-// The exact mass properties of a body's shape, world axes (2D: inertia(2, 2) about z).
-void shape_mass_properties(const GeometryCmd& g, const rigid::MassSpec& ms, int D, RigidBodyDef& b) {
-  if (D == 2) {
-    rigid::MassProperties<2> mp;
-    if (g.shape == ShapeKind::Box)
-      mp = rigid::box_mass_properties<2>(g.lo.head<2>(), g.hi.head<2>(), ms);
-    else if (g.shape == ShapeKind::Circle)
-      mp = rigid::ball_mass_properties<2>(g.center.head<2>(), g.radius, ms);
-    else
-      mp = rigid::polygon_mass_properties(g.polygon, ms);
-    b.volume = mp.volume;
-    b.mass = mp.mass;
-    b.com.head<2>() = mp.com;
-    b.inertia(2, 2) = mp.inertia;
-  } else {
-    rigid::MassProperties<3> mp = g.shape == ShapeKind::Box
-                                      ? rigid::box_mass_properties<3>(g.lo, g.hi, ms)
-                                      : rigid::ball_mass_properties<3>(g.center, g.radius, ms);
-    b.volume = mp.volume;
-    b.mass = mp.mass;
-    b.com = mp.com;
-    b.inertia = mp.inertia;
-  }
-}
-
 // One RigidBodyDef per fill of a rigid-body material: mass properties from the shape (exact),
 // the body's particles share its mass, and the particle sums (dp cells) are kept beside the
 // exact values; gencase warns when they disagree (a coarse lattice, or a body that later fills
@@ -220,9 +195,6 @@ void make_bodies(const CaseDef& cd, GeneratedParticles& out) {
     if (idx.empty())
       throw InputError(g.where + ": rigid body '" + g.body_name +
                        "' has no particles left: later geometry commands replaced or carved them all");
-    const rigid::MassSpec ms = g.body_mass > 0 ? rigid::MassSpec::total_mass(g.body_mass)
-                                               : rigid::MassSpec::density(cd.materials[g.material].density);
-    shape_mass_properties(g, ms, D, b);
     switch (g.shape) {
       case ShapeKind::Box:
         b.shape = 0;
@@ -239,27 +211,23 @@ void make_bodies(const CaseDef& cd, GeneratedParticles& out) {
     }
     b.vel = g.vel;
     b.omega = g.omega;
-    b.particles = idx.size();
+    // The material's type owns the mass laws (rigid/body_mass.hpp for a <rock>).
+    const MaterialDef& md = cd.materials[g.material];
+    BodyMassInput in;
+    in.dim = D;
+    in.density = md.density;
+    in.total_mass = g.body_mass;
+    in.dp = dp;
+    for (std::size_t i : idx) in.pos.push_back(out.pos[i]);
+    const MaterialType* type = Registry::instance().material(md.tag);
+    if (!type || !type->body_mass) throw RunError("gencase: material '" + md.name + "' makes no rigid bodies");
+    try {
+      type->body_mass(b, in);
+    } catch (const InputError& err) {
+      throw InputError(g.where + ": " + err.what());
+    }
     const double mp = b.mass / static_cast<double>(idx.size());
     for (std::size_t i : idx) out.mass[i] = mp;
-    // Particle sums with each particle's dp cell (exact for lattice-aligned shapes).
-    if (D == 2) {
-      std::vector<Vec<2>> x;
-      for (std::size_t i : idx) x.push_back(out.pos[i].head<2>());
-      const std::vector<double> m(idx.size(), mp);
-      const auto ps = rigid::particle_mass_properties<2>(x.data(), m.data(), x.size(), dp);
-      b.particle_mass = ps.mass;
-      b.particle_com.head<2>() = ps.com;
-      b.particle_inertia(2, 2) = ps.inertia;
-    } else {
-      std::vector<Vec<3>> x;
-      for (std::size_t i : idx) x.push_back(out.pos[i]);
-      const std::vector<double> m(idx.size(), mp);
-      const auto ps = rigid::particle_mass_properties<3>(x.data(), m.data(), x.size(), dp);
-      b.particle_mass = ps.mass;
-      b.particle_com = ps.com;
-      b.particle_inertia = ps.inertia;
-    }
     const double vol_p = static_cast<double>(idx.size()) * std::pow(dp, D);
     const double dvol = std::abs(vol_p - b.volume) / b.volume;
     const double dcom = (b.particle_com - b.com).norm() / dp;

@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "core/module.hpp"
+#include "core/rigid_body_def.hpp"
 #include "core/xml_elem.hpp"
 
 namespace talus {
@@ -29,9 +30,12 @@ struct MaterialType {
   std::function<double(const XmlElem&, const Constants&)> parse;
   // At most one material of this type per case (the module runs a single parameter set).
   bool one_per_case = false;
-  // Solids only: each geometry fill of the material is a rigid body that `module` moves (rocks);
-  // the generator gives its particles a body index and the body its mass properties.
-  bool rigid_body = false;
+  // Solids whose every geometry fill is a rigid body that `module` moves (rocks): fills b's
+  // mass properties (volume, mass, com, inertia from its shape b.shape / b.shape_data, and the
+  // particle_* sums over its particles, which share the mass equally). The generator gives the
+  // body's particles a body index and calls it. Empty for every other material, so that the
+  // generator holds no rigid-body law and a build without the rigid module has none.
+  std::function<void(RigidBodyDef& b, const BodyMassInput& in)> body_mass;
   // A soil: its strength from the element (validated as parse does); empty for the others.
   std::function<MaterialStrength(const XmlElem&, const Constants&)> strength;
   // Checks across all materials of this type in one case (settings they must share), given

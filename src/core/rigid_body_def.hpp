@@ -30,6 +30,17 @@ struct RigidBodyDef {
   std::vector<double> shape_data;
 };
 
+// What a rigid-body material's type needs to give one body its mass properties
+// (MaterialType::body_mass, core/registry.hpp): the body's mass as a density or a total, and its
+// particles, each standing for one dp cell.
+struct BodyMassInput {
+  int dim = 2;
+  double density = 0;     // kg/m^3, used when total_mass is 0
+  double total_mass = 0;  // kg (2D: kg per metre of depth); 0 when the density gives it
+  double dp = 0;
+  std::vector<Eigen::Vector3d> pos;  // the body's particles (z = 0 in 2D)
+};
+
 // A prescribed motion of one rigid body (`<motion>` in the case file, docs/case-format.md): a
 // sequence of segments that fix the body's velocity and angular velocity as functions of time,
 // starting at `start`. Before `start` the body is held where the case put it; after the last

@@ -18,7 +18,7 @@ void register_core_materials(Registry& r) {
                        parse_wall(e);
                        return 0.0;
                      },
-                     false, false, {}, {}});
+                     false, {}, {}, {}});
 }
 
 }  // namespace talus

@@ -13,6 +13,7 @@
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
 #include "core/sph_terms.hpp"
+#include "core/wall_extrapolation.hpp"
 
 namespace talus {
 
@@ -116,9 +117,9 @@ void WcsphModule<D>::prepare(Simulation<D>& sim) {
   });
 }
 
-// Adami et al. 2012, Eq. 27: p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf
-// and Eq. 22 for the no-slip velocity v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. Fixed walls
-// have a_w = 0. The wall density follows from the EOS so that the pair terms stay symmetric.
+// Adami et al. 2012 (core/wall_extrapolation.hpp): the wall pressure of Eq. 27 and the no-slip
+// velocity of Eq. 22, a_w the solid's acceleration (0 for walls). The wall density follows from
+// the EOS so that the pair terms stay symmetric.
 template <int D>
 template <class K, class P>
 void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per) {
@@ -134,35 +135,25 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, cons
   const Vec<D>* vf = g_.vel().data();
   const double* rho_f = g_.rho().data();
   const double* pf = press_.data();
-  const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
-    const Vec<D> xw = xs[w];
-    double sw = 0, sp = 0;
-    Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero();
-    grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t f = b; f < e; ++f) {
-        const Vec<D> dx = per.delta(xw, xf[f]);
-        const double r2 = dx.squaredNorm();
-        if (r2 >= r2max) continue;
-        const double W = kernel.W(std::sqrt(r2));
-        sw += W;
-        sp += pf[f] * W;
-        srr += (rho_f[f] * W) * dx;
-        sv += W * vf[f];
-      }
+    WallSums<D> sum;
+    double sp = 0;
+    for_each_in_support<D>(grid_.grid(), kernel, per, xs[w], xf, [&](std::uint32_t f, double W, const Vec<D>& dx) {
+      sum.add_velocity(W, vf[f]);
+      sum.add_hydrostatic(W, rho_f[f], dx);
+      sp += pf[f] * W;
     });
-    wsum[w] = sw;
-    if (sw > 0) {
-      // Adami et al. 2012 Eq. 27: (g - a_w) with a_w the solid's acceleration (0 for walls).
-      const double pw = (sp + (gravity - acc_s[w]).dot(srr)) / sw;
+    wsum[w] = sum.w;
+    if (sum.w > 0) {
+      const double pw = adami_wall_pressure<D>(sp, gravity - acc_s[w], sum.rho_r, sum.w);
       // Keep the EOS inverse defined: a wall pulled below -B/2 would otherwise reach rho <= 0.
       const double pw_safe = std::max(pw, -0.5 * eos_.B());
       stress[w] = Sym3::isotropic(-pw_safe);
       rho_s[w] = eos_.density(pw_safe);
-      vext[w] = 2.0 * vs[w] - sv / sw;
+      vext[w] = noslip_wall_velocity<D>(vs[w], sum.v / sum.w);
     } else {
       stress[w] = Sym3{};
       rho_s[w] = p_.rho0;
@@ -366,7 +357,7 @@ template class WcsphModule<3>;
 void register_fluid(Registry& r) {
   r.add(MaterialType{"fluid", "fluid/wcsph", MaterialKind::Continuum,
                      [](const XmlElem& e, const Constants& c) { return parse_fluid(e, c).rho0; },
-                     true, false, {}, {}});
+                     true, {}, {}, {}});
   r.add(ModuleType{"fluid/wcsph", [] { return std::make_unique<WcsphModule<2>>(); },
                    [] { return std::make_unique<WcsphModule<3>>(); }});
 }

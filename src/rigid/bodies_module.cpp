@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
+#include "rigid/body_mass.hpp"
 
 namespace talus {
 
@@ -585,11 +586,10 @@ template class BodiesModule<2>;
 template class BodiesModule<3>;
 
 void register_rigid(Registry& r) {
-  MaterialType rock{"rock", "rigid/bodies", MaterialKind::Solid,
-                    [](const XmlElem& e, const Constants& c) { return parse_rock(e, c).rho; },
-                    false, false, {}, {}};
-  rock.rigid_body = true;
-  r.add(rock);
+  // Every fill of a <rock> is one rigid body; gencase asks this type for its mass properties.
+  r.add(MaterialType{"rock", "rigid/bodies", MaterialKind::Solid,
+                     [](const XmlElem& e, const Constants& c) { return parse_rock(e, c).rho; },
+                     false, rigid::body_mass_properties, {}, {}});
   // Its rates() sums the reactions of the soil and fluid on the rocks' particles, so it runs
   // after them.
   r.add(ModuleType{"rigid/bodies", [] { return std::make_unique<BodiesModule<2>>(); },

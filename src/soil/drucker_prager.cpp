@@ -7,56 +7,6 @@
 
 namespace talus::soil {
 
-// ---- Tensor helpers -------------------------------------------------------------------------
-
-Eigen::Matrix3d to_matrix(const Sym3& s) {
-  const auto& c = s.c;
-  Eigen::Matrix3d m;
-  m << c[0], c[3], c[5],
-       c[3], c[1], c[4],
-       c[5], c[4], c[2];
-  return m;
-}
-
-Eigen::Matrix3d to_matrix(const Spin3& w) {
-  Eigen::Matrix3d m;
-  m << 0, w.xy, -w.zx,
-       -w.xy, 0, w.yz,
-       w.zx, -w.yz, 0;
-  return m;
-}
-
-Sym3 to_sym3(const Eigen::Matrix3d& m) {
-  return Sym3{{m(0, 0), m(1, 1), m(2, 2), 0.5 * (m(0, 1) + m(1, 0)), 0.5 * (m(1, 2) + m(2, 1)),
-               0.5 * (m(2, 0) + m(0, 2))}};
-}
-
-Sym3 sym_axpy(const Sym3& a, double k, const Sym3& b) {
-  Sym3 r;
-  for (int i = 0; i < 6; ++i) r.c[i] = a.c[i] + k * b.c[i];
-  return r;
-}
-
-Sym3 sym_add(const Sym3& a, const Sym3& b) { return sym_axpy(a, 1.0, b); }
-
-Sym3 sym_scale(const Sym3& a, double k) {
-  Sym3 r;
-  for (int i = 0; i < 6; ++i) r.c[i] = k * a.c[i];
-  return r;
-}
-
-double ddot(const Sym3& a, const Sym3& b) {
-  const auto &x = a.c, &y = b.c;
-  return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + 2.0 * (x[3] * y[3] + x[4] * y[4] + x[5] * y[5]);
-}
-
-Sym3 strain_rate(const Eigen::Matrix3d& grad_v) { return to_sym3(grad_v); }
-
-Spin3 spin_rate(const Eigen::Matrix3d& grad_v) {
-  return Spin3{0.5 * (grad_v(0, 1) - grad_v(1, 0)), 0.5 * (grad_v(1, 2) - grad_v(2, 1)),
-               0.5 * (grad_v(2, 0) - grad_v(0, 2))};
-}
-
 // ---- Constants ------------------------------------------------------------------------------
 
 const char* dp_fit_name(DpFit fit) {
@@ -160,13 +110,6 @@ ElasticModuli elastic_moduli(double E, double nu) {
 }
 
 // ---- Invariants and yield -------------------------------------------------------------------
-
-Sym3 deviator(const Sym3& s) {
-  Sym3 d = s;
-  const double m = s.mean();
-  for (int i = 0; i < 3; ++i) d.c[i] -= m;
-  return d;
-}
 
 double invariant_J2(const Sym3& s) {
   const Sym3 d = deviator(s);

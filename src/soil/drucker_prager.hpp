@@ -45,30 +45,14 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/sym_tensor.hpp"
 #include "core/vec.hpp"
 
 namespace talus::soil {
 
 inline double deg_to_rad(double deg) { return deg * (3.14159265358979323846 / 180.0); }
 
-// Spin (antisymmetric) tensor by its three independent components: omega_xy, omega_yz,
-// omega_zx; omega_yx = -omega_xy and so on. In 2D plane strain only xy is nonzero.
-struct Spin3 {
-  double xy = 0, yz = 0, zx = 0;
-};
-
-// ---- Tensor helpers -------------------------------------------------------------------------
-
-Eigen::Matrix3d to_matrix(const Sym3& s);
-Eigen::Matrix3d to_matrix(const Spin3& w);
-// Symmetric part of m, so a product that is symmetric only up to round-off comes back exact.
-Sym3 to_sym3(const Eigen::Matrix3d& m);
-Sym3 sym_add(const Sym3& a, const Sym3& b);           // a + b
-Sym3 sym_scale(const Sym3& a, double k);              // k a
-Sym3 sym_axpy(const Sym3& a, double k, const Sym3& b);  // a + k b
-double ddot(const Sym3& a, const Sym3& b);            // a:b, shear components counted twice
-Sym3 strain_rate(const Eigen::Matrix3d& grad_v);      // (L + L^T)/2, L(a, b) = dv_a/dx_b
-Spin3 spin_rate(const Eigen::Matrix3d& grad_v);       // (L - L^T)/2
+// The tensor algebra (Sym3, Spin3, deviator, strain rate and spin) is core/sym_tensor.hpp.
 
 // ---- Constants ------------------------------------------------------------------------------
 
@@ -111,7 +95,6 @@ ElasticModuli elastic_moduli(double E, double nu);
 // ---- Invariants and yield -------------------------------------------------------------------
 
 inline double invariant_I1(const Sym3& s) { return s.trace(); }
-Sym3 deviator(const Sym3& s);
 double invariant_J2(const Sym3& s);  // s:s/2 of the full 3x3 deviator (sigma_zz included)
 double yield_f(const Sym3& sigma, const DpConstants& dp);  // seed Eq. 7
 // df/dsigma = alpha_phi I + s/(2 sqrt J2); the deviatoric part is dropped at sqrt(J2) = 0 (apex),

@@ -15,6 +15,8 @@
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
 #include "core/sph_terms.hpp"
+#include "core/sym_tensor.hpp"
+#include "core/wall_extrapolation.hpp"
 #include "soil/artificial_stress.hpp"
 #include "soil/hourglass.hpp"
 #include "soil/rock_barrier.hpp"
@@ -24,33 +26,6 @@
 namespace talus {
 
 namespace {
-
-// (T g)_a = sum_b T_ab g_b over the first D axes (plane strain: x, y).
-template <int D, class SymT, class VecT>
-VecT contract(const SymT& T, const VecT& g) {
-  VecT out;
-  for (int a = 0; a < D; ++a) {
-    typename VecT::Scalar s = 0;
-    for (int b = 0; b < D; ++b) s += T.c[kSymIndex[a][b]] * g[b];
-    out[a] = s;
-  }
-  return out;
-}
-
-Sym3 add_scaled(const Sym3& a, double k, const Sym3& b) {
-  Sym3 r;
-  for (int c = 0; c < 6; ++c) r.c[c] = a.c[c] + k * b.c[c];
-  return r;
-}
-
-// M s M with M = I - 2 n n^T (a reflection; n a unit D-vector, zero leaves s unchanged).
-template <int D>
-Sym3 reflect(const Sym3& s, const Vec<D>& n) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
-  for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b) M(a, b) -= 2.0 * n[a] * n[b];
-  return soil::to_sym3(M * soil::to_matrix(s) * M);
-}
 
 // out = C g with C a row-major D x D matrix (a Bonet & Lok correction, corr_ and corr_s_).
 template <int D, class Out, class G>
@@ -117,6 +92,16 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     set_geostatic_stress(sim);
   }
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
+  set_barrier_radii(sim);
+}
+
+template <int D>
+void SoilModule<D>::set_barrier_radii(Simulation<D>& sim) {
+  barrier_r0_ = sim.solids.template find<double>("soil_barrier_r0");
+  if (!barrier_r0_) barrier_r0_ = &sim.solids.template add<double>("soil_barrier_r0", false);
+  const double r0 = soil::rock_barrier(sim.dp, sim.h, cp_).r0;
+  const std::int32_t* body_of = sim.solid_body.data();
+  for (std::size_t j = 0; j < sim.solids.size(); ++j) (*barrier_r0_)[j] = body_of[j] >= 0 ? r0 : 0.0;
 }
 
 template <int D>
@@ -175,7 +160,6 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const Vec<D>* normal = sim.solid_normal.data();
   const std::uint16_t* mat_s = s.mat().data();
   const std::uint8_t* noslip = sim.noslip_of_mat.data();
-  const double r2max = kernel.support() * kernel.support();
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
   const bool wall_shear = p_.wall_shear;
@@ -184,32 +168,25 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const double min_var = 0.04 * sim.h * sim.h;
 #pragma omp parallel for schedule(static)
   for (std::size_t w = 0; w < ns; ++w) {
-    const Vec<D> xw = xs[w];
-    double sw = 0;
+    WallSums<D> sum;
     Sym3 ss;
-    Vec<D> srr = Vec<D>::Zero(), sv = Vec<D>::Zero(), sd = Vec<D>::Zero();
+    Vec<D> sd = Vec<D>::Zero();
     // The moments of the stress fit along the wall (soil/wall_shear.hpp), when it is on.
     Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
     std::array<Vec<D>, 6> ssd;
     ssd.fill(Vec<D>::Zero());
-    grid_.grid().for_each_range(xw, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t f = b; f < e; ++f) {
-        const Vec<D> dx = per.delta(xw, x[f]);
-        const double r2 = dx.squaredNorm();
-        if (r2 >= r2max) continue;
-        const double W = kernel.W(std::sqrt(r2));
-        sw += W;
-        sv += W * v[f];
-        if constexpr (!kStress) continue;
-        ss = add_scaled(ss, W, sig[f]);
-        srr += (rho[f] * W) * dx;
-        if (wall_shear) {
-          sd += W * dx;
-          sdd += W * dx * dx.transpose();
-          for (int c = 0; c < 6; ++c) ssd[c] += (W * sig[f].c[c]) * dx;
-        }
+    for_each_in_support<D>(grid_.grid(), kernel, per, xs[w], x, [&](std::uint32_t f, double W, const Vec<D>& dx) {
+      sum.add_velocity(W, v[f]);
+      if constexpr (!kStress) return;
+      ss = sym_axpy(ss, W, sig[f]);
+      sum.add_hydrostatic(W, rho[f], dx);
+      if (wall_shear) {
+        sd += W * dx;
+        sdd += W * dx * dx.transpose();
+        for (int c = 0; c < 6; ++c) ssd[c] += (W * sig[f].c[c]) * dx;
       }
     });
+    const double sw = sum.w;
     wsum[w] = sw;
     rho_s[w] = p_.rho;
     if (sw > 0) {
@@ -220,14 +197,14 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       // The wall normal comes from the shape that made the wall (gencase). A normal taken
       // from the soil around the wall particle instead tilts near corners and the free
       // surface, and made a geostatic column 25x less accurate (3.5 % against 0.14 %).
-      const Vec<D> vs_avg = sv / sw;
+      const Vec<D> vs_avg = sum.v / sw;
       const bool noslip_w = noslip[mat_s[w]];
-      vext[w] = noslip_w ? Vec<D>(2.0 * vs[w] - vs_avg)
-                         : Vec<D>(vs_avg - (2.0 * (vs_avg - vs[w]).dot(normal[w])) * normal[w]);
+      vext[w] = noslip_w ? noslip_wall_velocity<D>(vs[w], vs_avg) : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
       if constexpr (!kStress) continue;
-      Sym3 sigw = add_scaled(Sym3{}, 1.0 / sw, ss);
-      // Pressure increase towards the wall; a_w: the solid's acceleration (0 for walls).
-      const double dp = (gravity - acc_s[w]).dot(srr) / sw;
+      Sym3 sigw = sym_axpy(Sym3{}, 1.0 / sw, ss);
+      // Pressure increase towards the wall (Eq. 27 without the continuum's own pressure);
+      // a_w: the solid's acceleration (0 for walls).
+      const double dp = adami_wall_pressure<D>(0.0, gravity - acc_s[w], sum.rho_r, sw);
       for (int c = 0; c < 3; ++c) sigw.c[c] -= dp;
       if (noslip_w) {
         if (wall_shear) {
@@ -239,8 +216,8 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
           const Vec<D>& n = normal[w];
           if (soil::tangential_stress_divergence<D>(n, cov, cross, min_var, div_t)) {
             const Sym3 shear =
-                soil::wall_shear_term<D>(n, gravity - acc_s[w], srr.dot(n) / sw, m.dot(n), div_t);
-            sigw = add_scaled(sigw, soil::admissible_shear_fraction(sigw, shear, dp_), shear);
+                soil::wall_shear_term<D>(n, gravity - acc_s[w], sum.rho_r.dot(n) / sw, m.dot(n), div_t);
+            sigw = sym_axpy(sigw, soil::admissible_shear_fraction(sigw, shear, dp_), shear);
           }
         }
       } else {
@@ -446,9 +423,9 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   if (diffuse) diff_t_.prepare(nt);
   const bool reactions = kF && sim.solid_force_needed;
   const std::size_t ns = s.size();
-  // Rock particles (solid_body >= 0) also repel soil particles that come too close
-  // (rock_barrier.hpp); a case without rocks never tests it.
-  const std::int32_t* body_of = sim.bodies.empty() ? nullptr : sim.solid_body.data();
+  // Rock particles also repel soil particles that come within their barrier radius
+  // (rock_barrier.hpp); a wall particle's radius is 0.
+  const double* barrier_r0 = barrier_r0_->data();
   const soil::RockBarrier barrier = soil::rock_barrier(sim.dp, h, cp_);
   if (reactions) wall_f_t_.prepare(nt);
   if (hg) hgm_t_.prepare(nt);
@@ -593,12 +570,12 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           if (diffuse) {
             const double rd2 = nb_r2[k];
             const double dz = x[j][D - 1] - xi[D - 1];
-            Sym3 psi = add_scaled(sig[j], -1.0, si);
+            Sym3 psi = sym_axpy(sig[j], -1.0, si);
             const double dL = p_.rho * gmag * dz;
             for (int c = 0; c < 3; ++c) psi.c[c] -= (c == D - 1 ? 1.0 : p_.k0) * dL;
             const double w = -diff_coef * F * rd2 / (rd2 + eta2);
-            Dfi = add_scaled(Dfi, w * vol[j], psi);
-            Df[j] = add_scaled(Df[j], -w * voli, psi);
+            Dfi = sym_axpy(Dfi, w * vol[j], psi);
+            Df[j] = sym_axpy(Df[j], -w * voli, psi);
           }
         }
         // Walls: pair terms with the extrapolated stress; their density and mass are the soil's.
@@ -635,7 +612,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                                         : monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
             Vec<D> fw;
             if (!corr) {
-              Sym3 T = add_scaled(si, 1.0, stress_s[j]);
+              Sym3 T = sym_axpy(si, 1.0, stress_s[j]);
               for (int c = 0; c < 6; ++c) T.c[c] = T.c[c] * inv_rr + Rw.c[c];
               fw = m_wi * (contract<D>(T, gW) - pi_ij * gW);
             } else {
@@ -654,7 +631,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
                   soil::hourglass_pair_factor(kMulti ? mix_i[lm[i]].hg_nu : hg_nu, rhoi, rho_wi, F, r2, eta2);
               for (int a = 0; a < D; ++a) fw[a] += m_wi * q * e[a];
             }
-            if (body_of && body_of[j] >= 0 && r < barrier.r0 && r > 0) {
+            if (r < barrier_r0[j] && r > 0) {
               const Vec<D> nrm = dx / r;
               fw += soil::barrier_acceleration(barrier, r, (vi - vs[j]).dot(nrm)) * nrm;
             }
@@ -669,7 +646,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
           Si[0] += dri;
           Si[1] = visc_i;
           for (int q = 0; q < D * D; ++q) Si[2 + q] += Li[q];
-          if (diffuse) Df[i] = add_scaled(Df[i], 1.0, Dfi);
+          if (diffuse) Df[i] = sym_axpy(Df[i], 1.0, Dfi);
           if (hg)
             for (int q = 0; q < D * D; ++q) hgm_t_.per_thread[t][i][q] += Mhg[q];
         }
@@ -708,7 +685,7 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
       dri += St[0];
       visc = std::max(visc, St[1]);
       for (int q = 0; q < D * D; ++q) L[q] += St[2 + q];
-      if (diffuse) Dfi = add_scaled(Dfi, 1.0, diff_t_.per_thread[t][i]);
+      if (diffuse) Dfi = sym_axpy(Dfi, 1.0, diff_t_.per_thread[t][i]);
     }
     // The velocity pass alone: the force criterion on the acceleration of the last kick.
     if constexpr (kF) acc_[i] = ai;
@@ -718,12 +695,12 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) Lm(a, b) = L[a * D + b];
     if (hg) gradv_[i] = renormalised_gradient(Lm, i, nt);
-    const Sym3 eps_dot = soil::strain_rate(Lm);
-    const soil::Spin3 omega = soil::spin_rate(Lm);
+    const Sym3 eps_dot = strain_rate(Lm);
+    const Spin3 omega = spin_rate(Lm);
     double lambda_dot = 0;
     Sym3 ds = mat.model->stress_rate(i, sig[i], eps_p_[i], eps_dot, omega, lambda_dot);
     lambda_dot_[i] = lambda_dot;
-    if (diffuse) ds = add_scaled(ds, 1.0, Dfi);
+    if (diffuse) ds = sym_axpy(ds, 1.0, Dfi);
     dstress_[i] = ds;
     // Monaghan & Kos 1999 criteria on the P-wave speed (docs/case-format.md).
     dt_i_[i] = particle_dt(h, ai.norm(), mat.cp, visc);
@@ -761,7 +738,7 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     stress_n_[i] = stress_[i];
-    stress_[i] = add_scaled(stress_[i], 0.5 * dt, dstress_[i]);
+    stress_[i] = sym_axpy(stress_[i], 0.5 * dt, dstress_[i]);
     mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
   }
 }
@@ -778,7 +755,7 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
   const std::vector<double> flow_norm = flow_norms();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    stress_[i] = add_scaled(stress_n_[i], dt, dstress_[i]);
+    stress_[i] = sym_axpy(stress_n_[i], dt, dstress_[i]);
     eps_p_[i] += mat_of(i).model->admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm[lmat_[i]];
   }
 }
@@ -832,7 +809,7 @@ void SoilModule<D>::drift_state_half(const std::vector<double>& rho0, const std:
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rho[i] = rho0[i] + hdt * drho_[i];
-    stress_[i] = add_scaled(sigma0[i], hdt, dstress_[i]);
+    stress_[i] = sym_axpy(sigma0[i], hdt, dstress_[i]);
     const double ret = mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
     if (plastic_counts) eps_p_[i] += ret + lambda_dot_[i] * hdt * flow_norm[lmat_[i]];
   }
@@ -901,7 +878,7 @@ template class SoilModule<3>;
 void register_soil(Registry& r) {
   r.add(MaterialType{"soil", "soil/drucker-prager", MaterialKind::Continuum,
                      [](const XmlElem& e, const Constants& c) { return parse_soil(e, c).rho; },
-                     false, false,
+                     false, {},
                      [](const XmlElem& e, const Constants& c) {
                        const SoilParams p = parse_soil(e, c);
                        return MaterialStrength{p.c, p.phi, p.rho, p.srf};

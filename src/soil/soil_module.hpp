@@ -78,6 +78,13 @@ class SoilModule final : public Module<D> {
   const std::vector<Material>& materials() const { return mats_; }
 
  private:
+  // The barrier radius of every solid particle (soil/rock_barrier.hpp): r0 for a rock
+  // particle, 0 for a wall particle, which the barrier then never reaches. A column of
+  // sim.solids ("soil_barrier_r0", not state), so it follows the solids' reordering; the wall
+  // pair term reads it per partner instead of branching on what the partner is.
+  void set_barrier_radii(Simulation<D>& sim);
+  std::vector<double>* barrier_r0_ = nullptr;
+
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
   template <bool kStress, class K, class P>
   void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);

@@ -12,6 +12,10 @@ must point at in its second:
     <!-- expect: 'dp': 0 is outside -->
     <!-- expect-line: 4 -->
 
+A build without a module (TALUS_MODULES) lacks its material types: a case that names a type
+the build does not list (`TALUS_EXE modules`) must then be refused at that material with
+"unknown material type in this build" instead of its own expectation.
+
 Prints PASS/FAIL per case; exits 1 if any case fails or fewer than 30 cases are found (a
 corpus that silently shrank is a failure too). Python 3 standard library only.
 """
@@ -22,6 +26,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 
 MIN_CASES = 30
 TIMEOUT_S = 30
@@ -44,12 +49,35 @@ def read_expectations(path):
     return m.group(1), line
 
 
-def check_case(exe, path):
+def build_material_types(exe):
+    """The material tags this build knows, from the line `material types: <fluid> (...) ...` of
+    `talus modules`."""
+    out = subprocess.run([exe, "modules"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         timeout=TIMEOUT_S).stdout.decode("utf-8", errors="replace")
+    for line in out.splitlines():
+        if line.startswith("material types:"):
+            return set(re.findall(r"<([\w-]+)>", line))
+    raise RuntimeError("%s modules: no 'material types:' line in %r" % (exe, out[:200]))
+
+
+def missing_types(path, known):
+    """The material tags directly inside the case's <materials> that the build lacks (none for
+    a case whose XML is broken on purpose: it is refused before any material)."""
+    try:
+        materials = ET.parse(path).getroot().find("materials")
+    except ET.ParseError:
+        return set()
+    return {c.tag for c in materials} - known if materials is not None else set()
+
+
+def check_case(exe, path, known):
     """Returns a list of reasons the case fails (empty: it passes)."""
     try:
         expect, expect_line = read_expectations(path)
     except (OSError, ValueError) as e:
         return [str(e)]
+    if missing_types(path, known):
+        expect, expect_line = "unknown material type in this build", None
     tmp = tempfile.mkdtemp(prefix="talus_bad_")
     outdir = os.path.join(tmp, "out")
     try:
@@ -94,9 +122,10 @@ def main(argv):
         return 2
     exe, cases_dir = argv[1], argv[2]
     cases = sorted(glob.glob(os.path.join(cases_dir, "*.xml")))
+    known = build_material_types(exe)
     failed = 0
     for path in cases:
-        reasons = check_case(exe, path)
+        reasons = check_case(exe, path, known)
         name = os.path.basename(path)
         if reasons:
             failed += 1

@@ -23,7 +23,7 @@ namespace {
 using talus::Sym3;
 using talus::soil::DpConstants;
 using talus::soil::SoilModel;
-using talus::soil::Spin3;
+using talus::Spin3;
 
 // parse_soil on one <soil> element given as text (2D, gravity down).
 talus::SoilParams parse(const std::string& attrs) {
