@@ -29,11 +29,13 @@ talus_gtest(unit_tests unit
   unit/test_slope_stability.cpp
   unit/test_sph_terms.cpp
   unit/test_sym_tensor.cpp
-  unit/test_wall_extrapolation.cpp)
+  unit/test_wall_extrapolation.cpp
+  unit/test_artificial_stress.cpp
+  unit/test_artificial_stress_factor.cpp)
 target_link_libraries(unit_tests PRIVATE nlohmann_json::nlohmann_json)
 if("soil" IN_LIST TALUS_MODULES)
   target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
-    unit/test_artificial_stress.cpp unit/test_artificial_stress_factor.cpp unit/test_hourglass.cpp unit/test_wall_shear.cpp
+    unit/test_hourglass.cpp unit/test_wall_shear.cpp
     unit/test_soil_models.cpp unit/test_strain_softening.cpp)
 endif()
 if("rigid" IN_LIST TALUS_MODULES)

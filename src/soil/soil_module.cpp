@@ -9,6 +9,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "core/artificial_stress.hpp"
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
 #include "core/kernel.hpp"
@@ -17,7 +18,6 @@
 #include "core/sph_terms.hpp"
 #include "core/sym_tensor.hpp"
 #include "core/wall_extrapolation.hpp"
-#include "soil/artificial_stress.hpp"
 #include "soil/hourglass.hpp"
 #include "soil/rock_barrier.hpp"
 #include "soil/soil_materials.hpp"
@@ -74,12 +74,12 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     const CubicSpline<D> k(sim.h);
     w_dp_ = k.W(sim.dp);
     art_n_ = p_.art_n > 0 ? p_.art_n : k.W(0) / w_dp_;
-    art_f_ = soil::ArtificialStressFactor(k, sim.dp, art_n_);
+    art_f_ = ArtificialStressFactor(k, sim.dp, art_n_);
   } else {
     const WendlandC2<D> k(sim.h);
     w_dp_ = k.W(sim.dp);
     art_n_ = p_.art_n > 0 ? p_.art_n : k.W(0) / w_dp_;
-    art_f_ = soil::ArtificialStressFactor(k, sim.dp, art_n_);
+    art_f_ = ArtificialStressFactor(k, sim.dp, art_n_);
   }
   gravity_zero_ = sim.gravity.norm() == 0;
   h_ = sim.h;
@@ -117,7 +117,7 @@ void SoilModule<D>::neighbours(Simulation<D>& sim) {
   for (std::size_t i = 0; i < n; ++i) {
     vol_[i] = mass[i] / rho[i];
     if (art) {
-      art_[i] = soil::artificial_stress<D>(stress_[i], rho[i], mat_of(i).p.art_eps);
+      art_[i] = artificial_stress<D>(stress_[i], rho[i], mat_of(i).p.art_eps);
       const Sym3& R = art_[i];
       tensile_[i] = R.c[0] != 0 || R.c[1] != 0 || R.c[2] != 0 || R.c[3] != 0 || R.c[4] != 0 || R.c[5] != 0;
     }

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "core/artificial_stress_factor.hpp"
 #include "core/group_grid.hpp"
 #include "core/module.hpp"
 #include "core/pair_loop.hpp"
-#include "soil/artificial_stress_factor.hpp"
 #include "soil/soil_model.hpp"
 #include "soil/soil_params.hpp"
 
@@ -205,7 +205,7 @@ class SoilModule final : public Module<D> {
   double cp_ = 0;        // P-wave speed (the largest of the materials')
   double art_n_ = 0;     // artificial stress exponent used
   double w_dp_ = 0;      // W(dp), for f_ij = (W_ij / W(dp))^n
-  soil::ArtificialStressFactor art_f_;  // f_ij^n tabulated in r (artificial_stress_factor.hpp)
+  ArtificialStressFactor art_f_;  // f_ij^n tabulated in r (artificial_stress_factor.hpp)
   double dt_stable_ = 0;
   bool dkd_ = false;     // <execution integrator="dkd">
   long outside_cone_at_start_ = 0;

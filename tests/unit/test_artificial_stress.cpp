@@ -1,4 +1,4 @@
-// The artificial stress R (src/soil/artificial_stress.hpp) against its definition: in the
+// The artificial stress R (src/core/artificial_stress.hpp) against its definition: in the
 // principal axes of the in-plane stress, R = -eps / rho^2 times each principal stress in
 // tension and 0 for one in compression, rotated back (the reference below uses Eigen's
 // eigen-decomposition). Tolerance: 1e-12 of eps |sigma| / rho^2, round-off of the closed form.
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "soil/artificial_stress.hpp"
+#include "core/artificial_stress.hpp"
 
 using namespace talus;
 
@@ -38,7 +38,7 @@ TEST(ArtificialStress, PlaneStrainMatchesEigenDecomposition) {
     s.c[2] = u(rng);  // sigma_zz: no part in the in-plane R
     s.c[3] = k % 10 == 0 ? 0.0 : u(rng);
     if (k % 97 == 0) s.c[1] = s.c[0];  // isotropic in the plane when s_xy is 0 too
-    const Sym3 R = soil::artificial_stress<2>(s, rho, eps);
+    const Sym3 R = artificial_stress<2>(s, rho, eps);
     const Eigen::Matrix2d ref = reference(s.c[0], s.c[1], s.c[3], rho, eps);
     const double scale = eps * 1e5 / (rho * rho);
     worst = std::max({worst, std::abs(R.c[0] - ref(0, 0)) / scale,
@@ -55,9 +55,9 @@ TEST(ArtificialStress, CompressionAndZeroEpsGiveNone) {
   s.c[0] = -3e4;
   s.c[1] = -1e4;
   s.c[3] = 1e4;  // principal stresses -2e4 -+ 1.41e4: both in compression
-  const Sym3 R = soil::artificial_stress<2>(s, 1800, 0.5);
+  const Sym3 R = artificial_stress<2>(s, 1800, 0.5);
   for (double c : R.c) EXPECT_EQ(c, 0.0);
   s.c[0] = 3e4;
-  const Sym3 R0 = soil::artificial_stress<2>(s, 1800, 0.0);
+  const Sym3 R0 = artificial_stress<2>(s, 1800, 0.0);
   for (double c : R0.c) EXPECT_EQ(c, 0.0);
 }

@@ -1,4 +1,4 @@
-// The tabulated artificial-stress factor (src/soil/artificial_stress_factor.hpp) against
+// The tabulated artificial-stress factor (src/core/artificial_stress_factor.hpp) against
 // std::pow((W(r) / W(dp))^n) over the whole support, for both kernels.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <random>
 
 #include "core/kernel.hpp"
-#include "soil/artificial_stress_factor.hpp"
+#include "core/artificial_stress_factor.hpp"
 
 using namespace talus;
 
@@ -15,7 +15,7 @@ namespace {
 
 template <class K>
 double worst_error(const K& k, double dp, double n) {
-  const soil::ArtificialStressFactor f(k, dp, n);
+  const ArtificialStressFactor f(k, dp, n);
   const double wdp = k.W(dp), f0 = std::pow(k.W(0) / wdp, n);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, k.support());

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-namespace talus::soil {
+namespace talus {
 
 class ArtificialStressFactor {
  public:
@@ -54,4 +54,4 @@ class ArtificialStressFactor {
   std::vector<std::array<double, 2>> node_;
 };
 
-}  // namespace talus::soil
+}  // namespace talus

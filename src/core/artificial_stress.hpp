@@ -6,10 +6,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "core/sym_tensor.hpp"
 #include "core/vec.hpp"
-#include "soil/drucker_prager.hpp"
 
-namespace talus::soil {
+namespace talus {
 
 // In plane strain (D = 2) R acts only through the in-plane pair terms, so only the in-plane
 // principal stresses count (sigma_zz is a principal stress of its own and gets none). They are
@@ -47,4 +47,4 @@ Sym3 artificial_stress(const Sym3& s, double rho, double eps) {
   return R;
 }
 
-}  // namespace talus::soil
+}  // namespace talus
