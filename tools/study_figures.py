@@ -54,6 +54,8 @@ def cost(run_dir):
         s = run_summary.read(run_dir)
     except ReadError:
         return ",,,,"
+    if not run_summary.finished(s):  # still running, or killed (its cost so far is partial)
+        return ",,,,"
     return "%d,%d,%d,%.1f,%.4g" % (s["particles"]["total"], s["steps"], s["threads"], s["wall_s"],
                                    s["particle_steps_per_s"])
 

@@ -217,6 +217,9 @@ RunReport start_report(const Simulation<D>& sim, const LoadedCase& lc, const Exe
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + "; remove it to resume without the earlier segments");
     }
+    // A segment still "running" was killed: its figures stand as of its last snapshot, the
+    // one this run resumes from, and what it computed after that is done again here.
+    if (!r.segments.empty() && r.segments.back().status == "running") r.segments.back().status = "interrupted";
   }
   return r;
 }
@@ -353,7 +356,9 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
 
   const Clock::time_point start = Clock::now();
   double particle_steps = 0;
-  // run.json with this invocation's segment added (status "finished" or "failed").
+  // run.json with this invocation's segment added: "running" after each snapshot (so that a
+  // run killed part way, as a long campaign's runs are, leaves its cost up to its last
+  // snapshot), "finished" or "failed" at the end.
   auto write_report = [&](const std::string& status, const std::string& error, double wall_s) {
     RunSegment seg;
     seg.resumed_from = resumed_from;
@@ -413,6 +418,11 @@ RunSummary run_dim(const RunOptions& opt, LoadedCase& lc) {
       if (sim.time >= next_out - eps || sim.time >= t_end - eps) {
         snapshot();
         next_out = next_multiple(sim.time, ex.tout);
+        if (sim.time < t_end - eps) {
+          const double t0 = omp_get_wtime();
+          write_report("running", "", seconds_since(start));
+          sim.phases.output += omp_get_wtime() - t0;
+        }
       }
       const double wall = seconds_since(start);
       if (!opt.quiet && wall - last_progress >= ex.progress_every) {

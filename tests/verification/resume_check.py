@@ -5,7 +5,9 @@ with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil:
 and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;
 DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from;
 with two soil materials, each particle's material), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up. The
-"dkd" case is also resumed from its first snapshot, written before any step.
+"dkd" case is also resumed from its first snapshot, written before any step. The killed run
+leaves run.json with its segment "running" up to a snapshot on disk, which the resumed run
+keeps as "interrupted" beside its own.
 
   resume_check.py TALUS_EXE [--seed N] [--cases dem,dem_dkd]
 """
@@ -153,9 +155,14 @@ def main():
             p.send_signal(signal.SIGKILL)
         p.wait()
         snaps_at_kill = len(snapshots.paths(got, required=False))
+        problems = killed_summary(got) if killed else []
         r = subprocess.run([args.talus, "run", got, "--resume", "--threads", args.threads, "--quiet"])
-        problems = [] if r.returncode == 0 else [f"--resume exited with {r.returncode}"]
+        problems += [] if r.returncode == 0 else [f"--resume exited with {r.returncode}"]
         problems += compare(name, ref, got)
+        if killed and os.path.exists(os.path.join(got, "run.json")) and not problems:
+            segs = run_summary.read(got)["segments"]
+            if len(segs) >= 2 and segs[-2]["status"] != "interrupted":
+                problems.append("run.json: the killed invocation's segment is %r, not 'interrupted'" % segs[-2]["status"])
         print(f"{name}: killed {'at' if killed else 'after the end,'} {delay:.2f} s of a {wall:.2f} s run "
               f"(seed {seed}), {snaps_at_kill} snapshot(s) on disk, resumed: "
               + ("identical" if not problems else "; ".join(problems)))
@@ -163,6 +170,21 @@ def main():
         if name in FROM_FIRST:
             failed += resume_from_first(args, name, ref, work)
     sys.exit(1 if failed else 0)
+
+
+def killed_summary(got):
+    """A run killed after a snapshot beyond the first has left run.json with its segment
+    "running", up to a snapshot on disk (written after each one); killed before, none."""
+    snaps = snapshots.paths(got, required=False)
+    path = os.path.join(got, "run.json")
+    if not os.path.exists(path):
+        return [] if len(snaps) <= 2 else ["run.json: missing after a kill with %d snapshots on disk" % len(snaps)]
+    s = run_summary.read(got)
+    times = [float(h5py.File(f).attrs["time"]) for f in snaps]
+    if s["status"] != "running" or s["sim_time_s"] not in times:
+        return ["run.json after the kill: status %r at t = %g s, snapshots at %s"
+                % (s["status"], s["sim_time_s"], times)]
+    return []
 
 
 def resume_from_first(args, name, ref, work):
