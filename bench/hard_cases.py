@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The hard-case suite (issue "Reliable under bad input, crashes and long runs", item 6): four
+"""The hard-case suite (docs/validation.md, "Reliability checks"): four
 runs that push the solver where it breaks first, each checked by talus_tools.hard_case_checks for
 no NaN, no lost particle, bounded total energy and no interpenetration beyond 5 % of dp.
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-""""Model only what a scene needs" (issue "Fast", item 3): a case must run as fast with modules
-it does not use built in as in a build without them.
+"""A case pays only for the modules it uses (docs/performance.md): it must run as fast with the
+modules it does not use built in as in a build without them.
 
 Two comparisons, each against a build that lacks the unused modules (built or brought up to
 date here, incrementally, so both run the same code):

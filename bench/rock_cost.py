@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""What rigid bodies and their contacts cost (issue "Fast": "a case pays only for the physics it
-uses"), two comparisons, alternately, --repeat times each, over the first --tmax s:
+"""What rigid bodies and their contacts cost, since a case should pay only for the physics it
+uses (docs/performance.md, "What rocks cost"): two comparisons, alternately, --repeat times
+each, over the first --tmax s:
   1. the rock drop (xml_cases/rock_drop.xml: a sand bed with three rocks, dp 0.02 m) against
      the same case with the three rock fills removed. The rocks add 275 solid particles to
      2,678; what they cost beyond that is the moving-solid grid (0.2 h skin, re-sorts), the

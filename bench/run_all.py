@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The benchmark suite in one command (issue "Fast", item 1): the 2D dam break (fluid), T-Case
+"""The benchmark suite in one command (docs/performance.md): the 2D dam break (fluid), T-Case
 1 (soil) and the 45 deg slope with huge rocks (soil + rigid bodies + DEM), each with 1 and 2
 threads, alternated, --repeat times. One Markdown table, printed and written to
 OUT/bench_table.md:
@@ -19,8 +19,8 @@ thread count: the speed check of a change. --threads picks the thread counts (de
 
 Default lengths (about 6 minutes per repeat on 2 cores): the dam break (dp 0.01 m) to 0.05 s,
 T-Case 1 at E = 0.84 MPa and dp 2 mm to 0.3 s, the slope (dp 0.1 m) to 0.5 s. --full runs
-the issue's figures: T-Case 1 to 1 s (its 60 s target), the slope to 5 s, the dam break to
-0.2 s. Compare ratios within one run: the machine is shared and noisy.
+the full lengths: T-Case 1 to 1 s (its 60 s target, docs/performance.md), the slope to 5 s,
+the dam break to 0.2 s. Compare ratios within one run: the machine is shared and noisy.
 """
 import argparse
 import os

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Time per particle-step against problem size (issue "Fast", item 2: constant within 20 % from
-10 thousand to 1 million particles).
+"""Time per particle-step against problem size (the limit: within 20 % of the smallest case's
+from 10 thousand to 1 million particles; docs/performance.md, "Time per particle-step").
 
 Generates the dam break (xml_cases/dambreak2d.xml) at several dp, from about 6,000 to about
 1,000,000 particles (walls included), and runs each for about --particle-steps particle-steps

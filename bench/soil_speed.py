@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The soil's speed, old binary against new, alternated run by run: the two cases of the
-speed issue, the 45 deg slope with 188 rocks (xml_cases/slope45_earth_rock.xml, dp 0.1 m) to
-0.5 s and T-Case 1 (xml_cases/tcase1_granular_collapse_E084.xml, E 0.84 MPa, dp 2 mm) to
+"""The soil's speed, old binary against new, alternated run by run, on the two cases that
+docs/performance.md measures ("Fast soil"): the 45 deg slope with 188 rocks
+(xml_cases/slope45_earth_rock.xml, dp 0.1 m) to 0.5 s and T-Case 1
+(xml_cases/tcase1_granular_collapse_E084.xml, E 0.84 MPa, dp 2 mm) to
 0.2 s, on 2 threads. Each repeat runs every variant once, in turn: the old binary with the
 cases as they are, and the new binary with each integrator asked for (the case's execution
 attribute replaced). Prints one Markdown table of medians, with the speed-up of each variant

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The full slope study (issue "The earth-rock aggregate slope study", item 5): the 27 cases of
+"""The full slope study (docs/study.md): the 27 cases of
 tools/study_cases.py at dp 0.05 m to t = 5 s, run by `talus sweep` (resumable: start it again
 after an interruption and it goes on), then tools/study_figures.py. Records the wall time of
 every case (sweep.csv) and of the whole study.

@@ -103,7 +103,7 @@ if("fluid" IN_LIST TALUS_MODULES AND "rigid" IN_LIST TALUS_MODULES)
 endif()
 
 
-# T-Case 1, the granular column collapse against Bui et al. 2008 (soil issue, item 7): a coarse
+# T-Case 1, the granular column collapse against Bui et al. 2008 (docs/validation.md): a coarse
 # run in CI, the full resolution as a long test (bench/).
 if("soil" IN_LIST TALUS_MODULES)
   # Checkpoint and resume (fluid and soil cases): SIGKILL at a random moment, then --resume

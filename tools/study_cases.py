@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The earth-rock aggregate slope study (issue "The earth-rock aggregate slope study"): one
+"""The earth-rock aggregate slope study: one
 parameterised slope case, expanded into the 27 cases (3 rock schemes x 9 slope angles) as case
 files that `talus sweep` runs. docs/study.md draws the geometry and gives the reasons.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Results of the slope study (issue "The earth-rock aggregate slope study", item 4) from a
+"""Results of the earth-rock aggregate slope study (docs/study.md) from a
 `talus sweep` output directory and the case directory of tools/study_cases.py:
 
   tools/study_figures.py CASES_DIR SWEEP_OUT [--time 5] [--outdir D]

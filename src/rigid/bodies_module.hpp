@@ -1,5 +1,5 @@
-// Module rigid/bodies: rocks as rigid bodies made of solid particles (issue "Rigid rocks in
-// soil"; the seed's Eqs. 13-15). The continuum modules treat rock particles as moving walls
+// Module rigid/bodies: rocks as rigid bodies made of solid particles (the seed paper's
+// Eqs. 13-15). The continuum modules treat rock particles as moving walls
 // (stress and velocity extrapolated onto them, Adami et al. 2012 with g - a_w) and write the
 // reaction of each pair term into Simulation::solid_force, so the force on a rock particle is
 // exactly minus what it exerts on its continuum neighbours. A body with a prescribed motion

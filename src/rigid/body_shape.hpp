@@ -1,5 +1,5 @@
 // The exact shape of a rigid body in its body frame (centre of mass at the origin), for the
-// DEM contacts (issue "DEM contacts"): a signed Euclidean distance (negative inside) and its
+// DEM contacts (dem_contacts.hpp): a signed Euclidean distance (negative inside) and its
 // gradient, the outward unit normal. Shapes: box (half extents), disc / sphere (radius),
 // simple polygon (2D; vertices about the centre of mass, either orientation, convex or not).
 // Pure functions; the box and the ball are exact in 2D and 3D, the polygon in 2D.

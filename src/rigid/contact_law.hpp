@@ -1,4 +1,4 @@
-// DEM contact laws (issue "DEM contacts", item 2): pure functions of one contact, no geometry.
+// DEM contact laws: pure functions of one contact, no geometry.
 //
 // Normal: linear spring-dashpot (Kelvin-Voigt), F_n = K delta - c v_n with v_n the separation
 // speed (> 0 when the bodies move apart) and c = 2 zeta sqrt(m* K). For constant K and m* the

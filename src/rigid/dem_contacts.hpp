@@ -1,4 +1,4 @@
-// DEM contacts between rigid bodies and with fixed walls (issue "DEM contacts").
+// DEM contacts between rigid bodies and with fixed walls.
 //
 // Detection is geometric on the body side and particle-based on the wall side:
 //   - a body is its exact shape (body_shape.hpp: box, disc/sphere, polygon), sampled on its

@@ -1,5 +1,5 @@
 // Mass, centre of mass and moment of inertia of a rigid body, exact for simple shapes and as
-// particle sums (issue "Rigid rocks in soil", item 1). Pure functions, no SPH.
+// particle sums. Pure functions, no SPH.
 //
 // Conventions.
 //   - 2D is the x-y plane (plane strain): "volume" is the area (m^2), mass and moment of inertia

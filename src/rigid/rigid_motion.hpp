@@ -1,5 +1,5 @@
-// Rigid-body state, kinematics and time integration for 2D and 3D bodies (issue "Rigid rocks
-// in soil", item 2). Pure functions: the rigid/bodies module will sum the soil's reactions on
+// Rigid-body state, kinematics and time integration for 2D and 3D bodies. Pure functions:
+// the rigid/bodies module will sum the soil's reactions on
 // a body's surface particles into RigidLoads, step the body with rigid_predict/rigid_correct
 // beside the core's symplectic_predict/symplectic_correct, and move the particles with
 // body_points_to_world.

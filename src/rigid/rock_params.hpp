@@ -1,7 +1,7 @@
 // The <rock> material: a rigid body material (each geometry fill is one body, src/rigid
 // README). Density for the shape's mass; the contact material (E, nu, restitution, friction)
-// is read and logged here and used by the DEM contacts (module rigid/dem, issue "DEM
-// contacts"); `slip` is how the soil (or fluid) sees the rock surface, as for a <wall>.
+// is read and logged here and used by the DEM contacts (dem_contacts.hpp, part of module
+// rigid/bodies); `slip` is how the soil (or fluid) sees the rock surface, as for a <wall>.
 #pragma once
 #include <string>
 

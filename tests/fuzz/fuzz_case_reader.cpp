@@ -1,4 +1,4 @@
-// libFuzzer target for the case loader (issue "Reliable under bad input", item 1): any byte
+// libFuzzer target for the case loader (docs/validation.md, "Reliability checks"): any byte
 // string given to read_case_text must either load or throw InputError, the one-line error the
 // CLI prints. Anything else (another exception, a crash, a hang, an AddressSanitizer or
 // UndefinedBehaviorSanitizer report, a leak) is a bug. Built by the `fuzz` preset (clang);

@@ -1,4 +1,4 @@
-// DEM contact laws and body shapes as pure functions (issue "DEM contacts", item 2):
+// DEM contact laws and body shapes as pure functions (rigid/contact_law.hpp, body_shape.hpp):
 //   - the damping ratio from the restitution coefficient, against the published values and its
 //     inverse, and a linear spring-dashpot integrated finely rebounds with exactly e;
 //   - the Cundall-Strack tangential spring: sticks (force = -k_t xi) below the Coulomb limit,

@@ -1,4 +1,4 @@
-// gencase for rigid bodies (issue "Rigid rocks in soil", item 1): each fill of a <rock> is one
+// gencase for rigid bodies: each fill of a <rock> is one
 // body with the exact mass properties of its shape, checked against the sums over its
 // particles (with each particle's dp cell, rigid/mass_properties.hpp):
 //   - a lattice-aligned box: equal to round-off (the cells tile the box exactly);

@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""A full disk stops a run cleanly (issue "Reliable under bad input, crashes and long runs",
-item 3).
+"""A full disk stops a run cleanly (docs/validation.md, "Reliability checks").
 
   full_disk_check.py TALUS_EXE
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checkpoint and resume (reliability issue, item 3): a run killed with SIGKILL at a random
+"""Checkpoint and resume: a run killed with SIGKILL at a random
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
 and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;

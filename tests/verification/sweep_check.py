@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""talus sweep (issue "The earth-rock aggregate slope study", item 2), on three small cases:
+"""talus sweep, the runner of the slope study (docs/study.md), on three small cases:
 
   local: the sweep with 2 workers; a second sweep killed (SIGKILL to its whole process group)
          part way and started again must skip the cases that finished, resume the others, and

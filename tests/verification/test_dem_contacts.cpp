@@ -1,4 +1,4 @@
-// DEM contacts between rocks and with walls (issue "DEM contacts", item 5), through whole runs.
+// DEM contacts between rocks and with walls, through whole runs.
 // The rocks are the study's (E 50 GPa, nu 0.25); every contact is stiff, so every run below
 // goes through the sub-stepping. Each case needs a continuum to run: a small closed tank of
 // water far from the rocks, which takes no part.
@@ -288,7 +288,7 @@ TEST(DemContacts, RocksThrownIntoACornerNeverGainEnergy) {
   }
 }
 
-// A hard case (issue "Reliable", item 6): a disc dropped at 10 m/s onto a pile of three stiff
+// A hard case: a disc dropped at 10 m/s onto a pile of three stiff
 // rocks (E 50 GPa) on the floor, 0.6 s (the impact at 0.04 s, the rebounds, the pile at rest).
 // The run must end (no NaN, no rock out of the domain),
 // the total mechanical energy of the rocks never rise above its start, and no contact go

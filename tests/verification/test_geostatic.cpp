@@ -1,4 +1,4 @@
-// Geostatic soil column (verification, soil issue item 8): a column 0.1 m high and 0.02 m wide
+// Geostatic soil column (verification, docs/validation.md): a column 0.1 m high and 0.02 m wide
 // between free-slip side walls on a no-slip floor, initialised with a K0 stress. The vertical
 // stress must stay sigma_yy = -rho g d: L2 error <= 1 % at 50 particles over the height, and
 // smaller at 100. With Drucker-Prager and an elastic K0 that lies outside the plane-strain cone

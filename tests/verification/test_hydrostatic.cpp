@@ -1,5 +1,5 @@
 // Hydrostatic tank at rest (verification): after settling, the pressure at depth d is rho0 g d
-// within 2 % (the tolerance of the "Talus core" issue), in 2D and, at coarse dp, in 3D.
+// within 2 % (docs/validation.md, "Hydrostatic tank"), in 2D and, at coarse dp, in 3D.
 // Probes are Shepard-interpolated point probes (core/interpolation.hpp).
 #include <gtest/gtest.h>
 

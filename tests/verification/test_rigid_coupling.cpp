@@ -1,4 +1,4 @@
-// Rigid rocks in soil (issue "Rigid rocks in soil", item 4), through whole runs (gencase + run):
+// Rigid rocks in soil, through whole runs (gencase + run):
 //   - free flight, 2D and 3D: the ballistic path and a constant spin, exact to round-off
 //     (1e-12 relative), and the body particles where the body puts them;
 //   - closed systems without gravity or walls: a rock in a fluid keeps the total linear and
@@ -12,7 +12,7 @@
 //   - a rock dropped onto a soil bed penetrates, stops (|V| < 1 cm/s at the end), and no soil
 //     particle centre is ever inside the rock.
 // The soil is the study's (Table 7: rho 1800, E 15 MPa, nu 0.25, c 11 kPa, phi 19.8) unless the
-// test says otherwise; the tolerances are the issue's.
+// test says otherwise; the tolerances are those docs/validation.md lists ("Rigid rocks").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -9,7 +9,7 @@
 //     (measured 0.95 %, asserted < 1.5 %), so the floor alone carries 1.9 % more than the
 //     weight (asserted within 2.5 %); docs/validation.md, weak points;
 //   - a water tank at rest (hydrostatic start): the floor carries the water's weight and each side
-//     wall rho g H^2 / 2; tolerance 2 %, the issue "Talus core"'s hydrostatic tolerance.
+//     wall rho g H^2 / 2; tolerance 2 %, as docs/validation.md states for the hydrostatic tank.
 // Loads are per metre of depth (2D), means over the last half of the run.
 #include <gtest/gtest.h>
 

@@ -24,7 +24,7 @@ footing shows 24 % too weak, +9.3 / +6.3 %.
 Also, at every dp: no particle lost and the kinetic energy below 1e-3 of its peak by 1 s (the
 deposit has come to rest).
 
-Deposit area (not an issue target; a check that the flow keeps its volume as the experiment's
+Deposit area (an added check, not a target: the flow keeps its volume as the experiment's
 did): the area under the simulated surface at the reference x within 3 % of the initial
 0.02 m^2 of the same area under the measured surface (+1.5 %), 6 % at dp = 4 mm. The 3 % is
 the digitised surface's own uncertainty, about 1 mm over 0.44 m (2.2 % of 0.02 m^2), rounded

@@ -1,20 +1,20 @@
 #!/usr/bin/env python3
-"""T-Case 2 validation (cohesive slope issue): the 10 m and 5 m, 45 deg cohesive slopes of
+"""T-Case 2 validation (docs/validation.md): the 10 m and 5 m, 45 deg cohesive slopes of
 xml_cases/ at their own resolution (dp = 0.25 m), against `talus fos` (Bishop).
 
   python3 -m talus_tools.tcases.tcase2_check TALUS_EXE [--keep DIR]
 
 Checks, each with its tolerance:
   1. stable twin (H = 5 m, full strength): the largest particle displacement between the end
-     of the damped settling (1 s) and 4 s is under 2 cm (the issue's figure); no particle is
-     lost; no two particles closer than 0.5 dp (no clumping) at the end.
+     of the damped settling (1 s) and 4 s is under 2 cm (the criterion of docs/validation.md);
+     no particle is lost; no two particles closer than 0.5 dp (no clumping) at the end.
   2. hard case (H = 10 m, full strength) to 6 s: the run completes (no NaN guard), no particle
      lost, all positions finite, it fails (the largest particle displacement over 1 m), the
      kinetic energy never exceeds the potential energy released plus the settling stage's peak, and it is
      below 1 % of its peak at 6 s (the slide has come to rest). With hourglass control the
      slide stops at about 5.1 s (KE/peak 1.1 % at 5 s, 5e-5 at 5.5 s), later than the 5 s this
      check allowed before the control.
-  3. SPH factor of safety within 10 % of Bishop (the issue's figure), as a bracket: with the
+  3. SPH factor of safety within 10 % of Bishop (docs/validation.md), as a bracket: with the
      sweep protocol of talus_tools.srf_sweep (settling to 1 s, the reduction ramped over 1 s,
      failed when the crest still moves faster than 1 cm/s over 4 s to 5 s), SRF = 0.9 FoS_Bishop
      stands and SRF = 1.1 FoS_Bishop fails, for both slopes. The sweep's response is monotonic
