@@ -4,7 +4,7 @@ parameterised slope case, expanded into the 27 cases (3 rock schemes x 9 slope a
 files that `talus sweep` runs. docs/study.md draws the geometry and gives the reasons.
 
   tools/study_cases.py OUTDIR [--dp 0.05] [--tmax 5] [--height 12] [--quick]
-                              [--angles 25,27.5,...] [--schemes N,S,H]
+                              [--angles 25,27.5,...] [--schemes N,S,H] [--seeds 1,2,3]
                               [--integrator dkd] [--cfl 0.4]
 
 The case (SI units, 2D plane strain, y up):
@@ -26,6 +26,11 @@ The case (SI units, 2D plane strain, y up):
     (vertical displacement); both material probes, so ux, uy and R = |u| follow the soil. A
     grid rock nearer than PROBE_GAP = 0.1 m to a probe is left out, so that no probe sits in a
     rock (before, P1 of S45 and P2 of S35, S37.5 and S42.5 did at dp 0.05 m).
+  - with --seeds, the rocks of the S and H cases are placed instead by random sequential
+    addition, once per seed (NAME_rSEED.xml): squares drawn uniformly over the slope body, kept
+    when they fit with the same clearances and keep MIN_GAP = 0.5 rock sizes of soil from every
+    rock already placed, until they cover 15.6 % of the body exactly to the rock; centres on
+    multiples of PLACEMENT_LATTICE = 0.1 m, so a seed's layout is the same at every dp.
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
 Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
 across (docs/validation.md, "How small a rock the coupling resolves": a disc's drag is within
@@ -38,6 +43,7 @@ scheme, angle, rocks, blending ratio, pitch). Python standard library only.
 import argparse
 import math
 import os
+import random
 import sys
 
 # The validated soil configuration (docs/validation.md, "The soil configuration").
@@ -51,6 +57,15 @@ RATIO = 0.156
 # probe's particles (within 1.2 dp) are soil at both resolutions of the study, dp 0.1 and
 # 0.05 m. How near a rock a probe sits is otherwise left to the grid, as in a rock field.
 PROBE_GAP = 0.1
+# Random placement (--seeds): the least soil between two rocks, as a fraction of the rock size
+# (0.1 m for the 0.2 m rocks, 2 particles at dp 0.05 m; 0.2 m for the 0.4 m rocks), so that the
+# soil between any two rocks is resolved; at 15.6 % cover random sequential addition still
+# reaches the ratio easily with it (the squares grown by the gap cover about 35 %).
+MIN_GAP = 0.5
+# Centres of randomly placed rocks lie on multiples of this (m): every rock edge then lies on
+# the particle lattice at dp 0.1, 0.05 and 0.025 m, and one seed's layout is the same at all.
+PLACEMENT_LATTICE = 0.1
+MAX_TRIES = 200000
 MIN_ROCK_PARTICLES = 4   # particles across a rock that the coupling resolves (docstring)
 CREST, RUNOUT = 10.0, 25.0
 # The time integration: drift-kick-drift at CFL 0.4, half the steps of the symplectic scheme at
@@ -116,26 +131,65 @@ def rock_grid(a, H, theta_deg, dp, probes=()):
     return best
 
 
+def rock_random(a, H, theta_deg, seed, probes=()):
+    """Rock centres by random sequential addition: squares of side a drawn uniformly over the
+    slope body and kept when they fit (inside_clear, clear_of_probes) and keep MIN_GAP * a of
+    soil from every rock already placed (along x or y), until they cover RATIO of the body.
+    Centres lie on multiples of PLACEMENT_LATTICE, so a seed gives the same rocks at every dp
+    that divides it (0.1, 0.05, 0.025 m). seed: any int; the draws also depend on the scheme's
+    size and the angle, so each case of a seed has its own layout. Returns (centres, ratio)
+    or raises ValueError when MAX_TRIES draws do not reach the ratio."""
+    area = 0.5 * (CREST + CREST + H / math.tan(math.radians(theta_deg))) * H
+    x_toe = CREST + H / math.tan(math.radians(theta_deg))
+    n = round(RATIO * area / (a * a))
+    rng = random.Random("%d-%g-%g" % (seed, a, theta_deg))
+    q = PLACEMENT_LATTICE
+    reach = a + MIN_GAP * a - 1e-9  # centre distance (along x or y) below which two rocks are too close
+    centres = []
+    for _ in range(MAX_TRIES):
+        if len(centres) == n:
+            break
+        x = round(rng.uniform(0.0, x_toe) / q) * q
+        y = round(rng.uniform(0.0, H) / q) * q
+        if not inside_clear(x, y, a, H, theta_deg) or not clear_of_probes(x, y, a, probes):
+            continue
+        if all(abs(x - cx) >= reach or abs(y - cy) >= reach for cx, cy in centres):
+            centres.append((x, y))
+    if len(centres) < n:
+        raise ValueError("random placement: %d of %d rocks of %g m after %d draws (seed %d, %g deg)"
+                         % (len(centres), n, a, MAX_TRIES, seed, theta_deg))
+    return centres, len(centres) * a * a / area
+
+
 def fmt(v):
     return ("%.6f" % v).rstrip("0").rstrip(".")
 
 
-def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl=CFL):
+def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl=CFL, seed=None):
+    """(name, XML text, rocks, blending ratio, grid pitch) of one case: rocks on the grid, or
+    with seed an int, by random sequential addition (rock_random; the name gets _r<seed>, the
+    pitch is 0)."""
     poly = slope_polygon(H, theta)
     x_toe = poly[1][0]
     base_end = x_toe + RUNOUT
-    name = "%s%s" % (scheme, fmt(theta))
     a = SCHEMES[scheme]
+    name = "%s%s" % (scheme, fmt(theta)) + ("_r%d" % seed if seed is not None and a else "")
     p1 = (CREST - 0.5, H - 0.5)
     p2 = (x_toe - 1.0, 0.25)
-    rocks, ratio, pitch = ([], 0.0, 0.0) if a == 0 else rock_grid(a, H, theta, dp, (p1, p2))
+    if a == 0:
+        rocks, ratio, pitch = [], 0.0, 0.0
+    elif seed is None:
+        rocks, ratio, pitch = rock_grid(a, H, theta, dp, (p1, p2))
+    else:
+        rocks, ratio = rock_random(a, H, theta, seed, (p1, p2))
+        pitch = 0.0
     top = H + 2.0
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         '<!-- Earth-rock aggregate slope study, case %s: scheme %s (%s), slope angle %s deg, height %s m.'
         % (name, scheme, {"N": "no rocks", "S": "0.2 m rocks", "H": "0.4 m rocks"}[scheme], fmt(theta), fmt(H)),
-        '     Generated by tools/study_cases.py (docs/study.md); %d rocks, blending ratio %.2f %%. -->'
-        % (len(rocks), 100 * ratio),
+        '     Generated by tools/study_cases.py (docs/study.md); %d rocks%s, blending ratio %.2f %%. -->'
+        % (len(rocks), "" if seed is None or not a else " placed at random (seed %d)" % seed, 100 * ratio),
         '<talus version="1" name="%s" dim="2">' % name,
         '  <constants dp="%s" hdp="1.5" kernel="wendland" cfl="%s" gravity="0 -9.81"/>' % (fmt(dp), fmt(cfl)),
         "  <materials>",
@@ -184,6 +238,9 @@ def main():
     ap.add_argument("--schemes", default="N,S,H")
     ap.add_argument("--integrator", default=INTEGRATOR, choices=["dkd", "symplectic"])
     ap.add_argument("--cfl", type=float, default=CFL)
+    ap.add_argument("--seeds", default="",
+                    help="comma-separated ints: the S and H cases once per seed with rocks placed at random "
+                         "(NAME_rSEED.xml) instead of on the grid; the N cases once")
     ap.add_argument("--allow-small-rocks", action="store_true",
                     help="accept rocks fewer than %d particles across" % MIN_ROCK_PARTICLES)
     args = ap.parse_args()
@@ -208,17 +265,26 @@ def main():
                          % (args.dp, a, round(a / args.dp), MIN_ROCK_PARTICLES, a / MIN_ROCK_PARTICLES))
             print("study_cases.py: warning: the %g m rocks are %g particles across, fewer than the %d the "
                   "coupling resolves" % (a, round(a / args.dp), MIN_ROCK_PARTICLES), file=sys.stderr)
+    try:
+        seeds = [int(v) for v in args.seeds.split(",")] if args.seeds else [None]
+    except ValueError:
+        sys.exit("study_cases.py: error: --seeds takes comma-separated integers")
     os.makedirs(args.outdir, exist_ok=True)
-    rows = ["case,scheme,angle_deg,height_m,rocks,blending_ratio,pitch_m"]
+    rows = ["case,scheme,angle_deg,height_m,rocks,blending_ratio,pitch_m,seed"]
     for s in schemes:
         for t in angles:
-            name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout, args.every,
-                                                  args.integrator, args.cfl)
-            with open(os.path.join(args.outdir, name + ".xml"), "w") as f:
-                f.write(xml)
-            rows.append("%s,%s,%s,%s,%d,%.4f,%.4f" % (name, s, fmt(t), fmt(args.height), n, ratio, pitch))
-            print("%-7s %4d rocks, blending ratio %5.2f %%%s" % (name, n, 100 * ratio,
-                                                                    ", pitch %.3f m" % pitch if n else ""))
+            for seed in seeds if SCHEMES[s] else [None]:
+                try:
+                    name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout,
+                                                          args.every, args.integrator, args.cfl, seed)
+                except ValueError as e:
+                    sys.exit("study_cases.py: error: %s" % e)
+                with open(os.path.join(args.outdir, name + ".xml"), "w") as f:
+                    f.write(xml)
+                rows.append("%s,%s,%s,%s,%d,%.4f,%.4f,%s" % (name, s, fmt(t), fmt(args.height), n, ratio, pitch,
+                                                             "" if seed is None else seed))
+                print("%-10s %4d rocks, blending ratio %5.2f %%%s" % (
+                    name, n, 100 * ratio, ", pitch %.3f m" % pitch if pitch else (", seed %d" % seed if n else "")))
     with open(os.path.join(args.outdir, "study_cases.csv"), "w") as f:
         f.write("\n".join(rows) + "\n")
     print("wrote %d cases to %s" % (len(rows) - 1, args.outdir))

@@ -5,7 +5,9 @@ every case finished, that the results table has a row per case and every figure 
 and one physical property that holds already at 0.1 s: in each scheme the slope top (P1) moves
 more the steeper the slope (the elastic response to gravity; the failure itself needs the full
 study). Also, from the case files alone: in all 27 cases at dp 0.1 and 0.05 m, no probe lies
-within 0.1 m of a rock (tools/study_cases.py, PROBE_GAP), so every probe follows soil.
+within 0.1 m of a rock (tools/study_cases.py, PROBE_GAP), so every probe follows soil; and the
+random placement (--seeds) on S and H at 40 and 45 deg: the same rocks at dp 0.1 and 0.05 m for
+one seed, other rocks for another, the clearance between rocks, the cover, the probe gaps.
 
 --angles A,B,...: only those slope angles, each with the three schemes (3 x the number of angles
 cases); without it all 27 cases. CTest runs 25 and 45 deg in the release build (6 cases, every
@@ -21,6 +23,8 @@ import re
 import subprocess
 import sys
 import tempfile
+
+import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -60,6 +64,49 @@ def probes_in_soil(work):
     return problems
 
 
+def rock_boxes(case_file):
+    return [tuple(map(float, m)) for m in re.findall(
+        r'material="rock" name="r\d+" min="([-\d.]+) ([-\d.]+)" max="([-\d.]+) ([-\d.]+)"', open(case_file).read())]
+
+
+def random_placement(work):
+    """Rocks placed at random (--seeds): a seed gives the same rocks at dp 0.1 and 0.05 m, two
+    seeds give different ones; every two rocks keep MIN_GAP = 0.5 rock sizes of soil between
+    them (along x or y); the rocks cover 15.6 % of the slope body to within one rock; no probe
+    lies within 0.1 m of a rock. S and H at 40 and 45 deg, seeds 1 and 2."""
+    problems = []
+    layouts = {}
+    for dp in ("0.1", "0.05"):
+        d = os.path.join(work, "random_dp" + dp)
+        subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), d, "--dp", dp, "--schemes",
+                        "S,H", "--angles", "40,45", "--seeds", "1,2", "--allow-small-rocks"], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for row in csv.DictReader(open(os.path.join(d, "study_cases.csv"))):
+            f = os.path.join(d, row["case"] + ".xml")
+            boxes = rock_boxes(f)
+            layouts.setdefault(row["case"], []).append(boxes)
+            a = boxes[0][2] - boxes[0][0]
+            theta = float(row["angle_deg"])
+            area = 0.5 * (20 + 12 / np.tan(np.radians(theta))) * 12
+            if abs(len(boxes) * a * a / area - 0.156) > a * a / area + 1e-9:
+                problems.append(f"dp {dp}, {row['case']}: cover {len(boxes) * a * a / area:.4f}, not 0.156")
+            c = np.array([((b[0] + b[2]) / 2, (b[1] + b[3]) / 2) for b in boxes])
+            d_inf = np.maximum(np.abs(c[:, None, 0] - c[None, :, 0]), np.abs(c[:, None, 1] - c[None, :, 1]))
+            np.fill_diagonal(d_inf, np.inf)
+            if d_inf.min() < 1.5 * a - 1e-9:
+                problems.append(f"dp {dp}, {row['case']}: two rocks {d_inf.min() - a:.3f} m apart (< {0.5 * a:g} m)")
+            for name, g in probe_gaps(f):
+                if g < 0.1 - 1e-9:
+                    problems.append(f"dp {dp}, {row['case']}: {name} {g:.3f} m from a rock (< 0.1 m)")
+    for case, (l1, l2) in layouts.items():
+        if l1 != l2:
+            problems.append(f"{case}: the rocks differ between dp 0.1 and 0.05 m")
+    for base in ("S40", "S45", "H40", "H45"):
+        if layouts[base + "_r1"][0] == layouts[base + "_r2"][0]:
+            problems.append(f"{base}: seeds 1 and 2 give the same rocks")
+    return problems
+
+
 def main():
     talus = sys.argv[1]
     work = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else tempfile.mkdtemp(prefix="talus_study_")
@@ -88,6 +135,7 @@ def main():
         if not os.path.getsize(os.path.join(out, f)) > 10000:
             problems.append(f"{f} missing or empty")
     problems += probes_in_soil(work)
+    problems += random_placement(work)
     for s in "NSH":
         r1 = [float(x["P1_R"]) for x in sorted((x for x in rows if x["scheme"] == s), key=lambda x: float(x["angle_deg"]))]
         if any(b < a for a, b in zip(r1, r1[1:])):
