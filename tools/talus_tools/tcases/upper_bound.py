@@ -8,14 +8,16 @@ reduction with rocks is at least the one without. The check: xml_cases/tcase2_co
 with psi = phi = 20 deg (associated; strength reduction reduces tan(psi) with tan(phi), so the
 flow stays associated), once without rocks (N) and once with ROCKS: 1 m squares (4 x 4
 particles at dp 0.25 m), rho 2100 kg/m^3 as the soil, no-slip, on a 2 m grid kept 0.75 m
-inside the slope's surface, base and back wall (38 rocks, 19 % of the slope body).
+inside the slope's surface, base and back wall (38 rocks, 19 % of the slope body). A control,
+W, puts fixed no-slip walls where the rocks are: they can neither move nor weigh, so the
+theorem puts W above R (and N).
 
   python3 -m talus_tools.tcases.upper_bound cases OUTDIR [--dp 0.25] [--srf 0.88,0.9,...]
       writes OUTDIR/N.xml and OUTDIR/R.xml, and with --srf one case per scheme and factor,
-      OUTDIR/{N,R}_srf_F.xml, set up as talus_tools.srf_sweep sets its runs up (reduction from
+      OUTDIR/{N,R,W}_srf_F.xml, set up as talus_tools.srf_sweep sets its runs up (reduction from
       1 s over 1 s, to 5 s): a set that `talus sweep` runs and resumes
   python3 -m talus_tools.tcases.upper_bound judge SWEEP_OUT
-      judges each finished {N,R}_srf_F run as srf_sweep does (the crest still moving at
+      judges each finished {N,R,W}_srf_F run as srf_sweep does (the crest still moving at
       1 cm/s over the last second: failed) and prints each scheme's bracket
 
 The bisections themselves: python3 -m talus_tools.srf_sweep OUTDIR/N.xml --bisect 0.8 1.2 ...
@@ -36,6 +38,8 @@ CASE = os.path.join(XML_CASES, "tcase2_cohesive_slope.xml")
 ROCK = '<rock name="rock" rho="2100" E="50e9" nu="0.25" slip="noslip"/>'
 SIZE, PITCH, CLEAR = 1.0, 2.0, 0.75
 SLOPE = '<polygon material="clay" points="0 0  25 0  15 10  0 10"/>'
+# N: no rocks; R: the rocks; W: the control, the same squares as fixed walls.
+SCHEMES = ("N", "R", "W")
 
 
 def inside(cx, cy):
@@ -52,6 +56,13 @@ def rocks():
             if inside(1.25 + PITCH * i, 1.25 + PITCH * j)]
 
 
+def boxes_xml(material, named):
+    """One <box> per rock square; a rock's box names its body (r0, r1, ...), a wall's none."""
+    return "".join('\n    <box material="%s"%s min="%g %g" max="%g %g"/>'
+                   % (material, ' name="r%d"' % k if named else "", x - SIZE / 2, y - SIZE / 2, x + SIZE / 2,
+                      y + SIZE / 2) for k, (x, y) in enumerate(rocks()))
+
+
 def scheme_xml(scheme, dp):
     xml = open(CASE).read()
     if 'psi="0"' not in xml or SLOPE not in xml:
@@ -59,9 +70,13 @@ def scheme_xml(scheme, dp):
     xml = set_attr(xml.replace('psi="0"', 'psi="20"'), "constants", "dp", "%g" % dp)
     if scheme == "R":
         xml = xml.replace('    <wall name="base" slip="noslip"/>', '    <wall name="base" slip="noslip"/>\n    ' + ROCK)
-        boxes = "".join('\n    <box material="rock" name="r%d" min="%g %g" max="%g %g"/>'
-                        % (k, x - SIZE / 2, y - SIZE / 2, x + SIZE / 2, y + SIZE / 2) for k, (x, y) in enumerate(rocks()))
-        xml = xml.replace(SLOPE, SLOPE + boxes)
+        xml = xml.replace(SLOPE, SLOPE + boxes_xml("rock", True))
+    elif scheme == "W":
+        # The control: the same squares as fixed no-slip walls. They cannot move and carry no
+        # weight, so the theorem puts W's factor of safety above R's.
+        xml = xml.replace('    <wall name="base" slip="noslip"/>',
+                          '    <wall name="base" slip="noslip"/>\n    <wall name="inclusion" slip="noslip"/>')
+        xml = xml.replace(SLOPE, SLOPE + boxes_xml("inclusion", False))
     return xml
 
 
@@ -85,7 +100,7 @@ def main():
     args = ap.parse_args()
     if args.cmd == "cases":
         os.makedirs(args.outdir, exist_ok=True)
-        for s in ("N", "R"):
+        for s in SCHEMES:
             xml = scheme_xml(s, args.dp)
             open(os.path.join(args.outdir, s + ".xml"), "w").write(xml)
             for f in (float(v) for v in args.srf.split(",") if v):
@@ -93,7 +108,7 @@ def main():
         print("upper_bound: %d rocks of %g m; cases in %s" % (len(rocks()), SIZE, args.outdir))
         return
     judge = argparse.Namespace(probe="crest", energy="soil", t0=1.0, window=4.0, last=1.0, v_fail=0.01)
-    for s in ("N", "R"):
+    for s in SCHEMES:
         runs = []
         for d in sorted(glob.glob(os.path.join(args.sweep_out, s + "_srf_*"))):
             if os.path.exists(os.path.join(d, "sweep.done")):
