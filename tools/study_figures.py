@@ -20,7 +20,6 @@ Prints the table. Missing cases are listed and left out of the figures. Errors p
 and exit 1. numpy, matplotlib and h5py only.
 """
 import argparse
-import csv
 import os
 import sys
 
@@ -30,6 +29,7 @@ import plot_slope
 from talus_tools import ReadError
 from talus_tools import probes as probes_csv
 from talus_tools import run_summary
+from talus_tools import study_list
 
 SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
 COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
@@ -69,10 +69,10 @@ def main():
     args = ap.parse_args()
     out = args.outdir or args.sweep
     os.makedirs(out, exist_ok=True)
-    meta_path = os.path.join(args.cases, "study_cases.csv")
-    if not os.path.exists(meta_path):
-        fail(f"{meta_path}: missing (write the cases with tools/study_cases.py)")
-    meta = list(csv.DictReader(open(meta_path)))
+    try:
+        meta = study_list.read(args.cases)
+    except ReadError as e:
+        fail(str(e))
     probes, missing = {}, []
     for m in meta:
         p = os.path.join(args.sweep, m["case"], "probes.csv")
@@ -167,7 +167,7 @@ def main():
         plt.close(fig)
 
     # The drawing of the geometry (S45, else any case).
-    c = "S45" if os.path.exists(os.path.join(args.sweep, "S45", "case.h5")) else next(iter(probes))
+    c = "S45" if "S45" in probes else next(iter(probes))
     with h5py.File(os.path.join(args.sweep, c, "case.h5")) as h:
         x, mat, body = h["particles/pos"][()], h["particles/mat"][()], h["particles/body"][()]
         names = h["particles"].attrs["materials"]

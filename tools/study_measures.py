@@ -30,6 +30,7 @@ import numpy as np
 from talus_tools import ReadError
 from talus_tools import probes as probes_csv
 from talus_tools import slope_measures as sm
+from talus_tools import study_list
 
 HEADER = ["case", "scheme", "angle_deg", "dp", "time_s"] + list(sm.COLUMNS) + ["P1_R", "P2_R"]
 
@@ -64,13 +65,10 @@ def main():
     for d in (args.cases, args.sweep):
         if not os.path.isdir(d):
             fail(f"{d}: no such directory")
-    meta_path = os.path.join(args.cases, "study_cases.csv")
-    if not os.path.exists(meta_path):
-        fail(f"{meta_path}: missing (write the cases with tools/study_cases.py)")
-    with open(meta_path, newline="") as f:
-        meta = list(csv.DictReader(f))
-    if not meta or any(k not in meta[0] for k in ("case", "scheme", "angle_deg")):
-        fail(f"{meta_path}: not a study case list (columns case, scheme, angle_deg)")
+    try:
+        meta = study_list.read(args.cases)
+    except ReadError as e:
+        fail(str(e))
     out = args.out or os.path.join(args.sweep, "study_measures.csv")
 
     rows, table, unfinished = [], [], []

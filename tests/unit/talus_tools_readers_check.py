@@ -11,9 +11,10 @@
   slope_measures  the slope study's soil measures on a made-up snapshot with known answers (a
                rigid block sliding 1 m over a plane, the soil below still, a stray particle and
                two rocks): window means and counts, run-out, displaced area, slip depth; rocks
-               left out, windows on the initial positions; the geometry of the study's cases
-  errors       a missing folder, a malformed run.json or a CSV that is not a probe file raise
-               ReadError with one line naming the file
+               left out, windows on the initial positions; the geometry of the study's cases and
+               their list (study_cases.csv) read back
+  errors       a missing folder, a malformed run.json, a CSV that is not a probe file, or a missing
+               or malformed study_cases.csv raise ReadError with one line naming the file
 
   tests/unit/talus_tools_readers_check.py TALUS_EXE
 """
@@ -27,7 +28,8 @@ import tempfile
 import h5py
 import numpy as np
 
-from talus_tools import ReadError, bodies, probes, run_summary, slope_measures, snapshots, velocity_profile
+from talus_tools import (ReadError, bodies, probes, run_summary, slope_measures, snapshots, study_list,
+                         velocity_profile)
 from talus_tools.paths import XML_CASES
 
 DAMBREAK = """<?xml version="1.0"?>
@@ -173,6 +175,15 @@ def slope_measures_checks(check, work):
     except ReadError as e:
         check("case.h5" in str(e), "slope_measures: a case file of another dp: %s" % e)
 
+    # The study's case list as study_cases.py writes it, read back.
+    lst = os.path.join(work, "study_list")
+    subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(study_list.__file__)), "..",
+                                                 "study_cases.py"), lst, "--quick", "--angles", "45"],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rows = study_list.read(lst)
+    check([r["case"] for r in rows] == ["N45", "S45", "H45"] and rows[2]["scheme"] == "H",
+          "study_list: study_cases.py's list read back: %s" % [r["case"] for r in rows])
+
     # The geometry of the study's cases, from the case file and from study_cases.py alike.
     import study_cases
     for scheme, angle, dp_case in (("N", 45.0, 0.05), ("H", 27.5, 0.1)):
@@ -264,9 +275,12 @@ def main():
         os.makedirs(bad)
         open(os.path.join(bad, "run.json"), "w").write("{\"format\": 1,")
         open(os.path.join(bad, "p.csv"), "w").write("x,y\n1,2\n")
+        open(os.path.join(bad, "study_cases.csv"), "w").write("name,angle\nN45,45\n")
         for what, call, name in (("missing folder", lambda: snapshots.numbered(os.path.join(work, "none")), "none"),
                                  ("malformed run.json", lambda: run_summary.read(bad), "run.json"),
-                                 ("not a probe CSV", lambda: probes.read(os.path.join(bad, "p.csv")), "p.csv")):
+                                 ("not a probe CSV", lambda: probes.read(os.path.join(bad, "p.csv")), "p.csv"),
+                                 ("no study case list", lambda: study_list.read(work), "study_cases.csv"),
+                                 ("not a study case list", lambda: study_list.read(bad), "study_cases.csv")):
             try:
                 call()
                 check(False, "%s: no ReadError" % what)
