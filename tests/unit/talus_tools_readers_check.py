@@ -198,6 +198,30 @@ def slope_measures_checks(check, work):
               "slope_measures: geometry of %s: P1 %s, P2 %s, toe %.6f, H %g, dp %g" % (name, g.p1, g.p2, g.x_toe, g.H, g.dp))
 
 
+def upper_bound_checks(check, talus, work):
+    """The upper-bound check's schemes: each case generates, and each control is what it says
+    (S: the squares filled with a second, strong soil; H: every rock held by a motion)."""
+    import xml.etree.ElementTree as ET
+    from talus_tools.tcases import upper_bound
+    out = os.path.join(work, "ub")
+    os.makedirs(out)
+    n = len(upper_bound.rocks())
+    for scheme in upper_bound.SCHEMES:
+        open(os.path.join(out, scheme + ".xml"), "w").write(upper_bound.scheme_xml(scheme, 0.25))
+        r = subprocess.run([talus, "gencase", os.path.join(out, scheme + ".xml"), os.path.join(out, scheme), "--force"],
+                           capture_output=True, text=True)
+        check(r.returncode == 0, "upper_bound: scheme %s generates (%s)" % (scheme, r.stderr.strip()[-200:]))
+    s = ET.parse(os.path.join(out, "S.xml")).getroot()
+    strong = [e for e in s.iter("soil") if e.get("name") == "strong"]
+    check(len(strong) == 1 and strong[0].get("c") == upper_bound.STRONG_C
+          and len([b for b in s.iter("box") if b.get("material") == "strong"]) == n,
+          "upper_bound: S fills the %d squares with soil of c = %s Pa" % (n, upper_bound.STRONG_C))
+    h = ET.parse(os.path.join(out, "H.xml")).getroot()
+    held = [b for b in h.iter("body") if b.get("start") == "1e9"]
+    check(len(held) == n and {b.get("name") for b in held} == {"r%d" % k for k in range(n)},
+          "upper_bound: H holds each of the %d rocks by a motion that never starts" % n)
+
+
 def main():
     talus = sys.argv[1]
     failed = []
@@ -286,6 +310,7 @@ def main():
                 check(False, "%s: no ReadError" % what)
             except ReadError as e:
                 check(name in str(e) and "\n" not in str(e), "%s: %s" % (what, e))
+        upper_bound_checks(check, talus, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print("talus_tools readers: %s" % ("ok" if not failed else "%d failed" % len(failed)))
