@@ -4,7 +4,7 @@
 
   infinite_slope_check.py TALUS_EXE [--dp 0.005] [--delta 2] [--hourglass 0.05]
                           [--damping 0.02] [--settle 0.1] [--tmax 1.0] [--only below|above]
-                          [--height 0.08] [--floor wall|rock] [--keep DIR]
+                          [--height 0.08] [--floor wall|rock|strong] [--keep DIR]
 
 Theory. Soil rho 2650, E 1 MPa, nu 0.3, c = 0, phi = 30 deg, psi = 0, cone plane-strain-flow
 (for psi = 0: alpha_phi = sin(phi)/3, k_c = c cos(phi)). The layer's equilibrium is exact:
@@ -59,10 +59,23 @@ def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_she
     damp = ('damping="%g" damping_until="%g"' % (damping, settle)) if damping > 0 else ""
     # The floor: fixed wall particles, or one rigid rock body across the whole period held in
     # place by a prescribed motion (zero velocity), to check rocks carry the walls' shear.
+    sand = (f'<soil name="sand" rho="{RHO}" E="1e6" nu="0.3" c="0" phi="{PHI}" psi="0" cone="plane-strain-flow"\n'
+            f'          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" wall_shear="{wall_shear}" {damp}/>')
+    bottom = -6 * dp
     if floor == "wall":
         floor_mat = '<wall name="floor" slip="noslip"/>'
         floor_fill = f'<box material="floor" min="0 {-3 * dp}" max="{PERIOD} 0"/>'
         motion = ""
+    elif floor == "strong":
+        # Soil that does not yield (the sand with a cohesion far above any stress in the
+        # layer) 3 dp thick on the wall: the floor meets the sand through soil-soil pairs, as
+        # the strong inclusions of the upper-bound check meet the clay.
+        strong = sand.replace('name="sand"', 'name="strong"').replace('c="0"', 'c="1e7"')
+        floor_mat = strong + '\n    <wall name="floor" slip="noslip"/>'
+        floor_fill = (f'<box material="floor" min="0 {-6 * dp}" max="{PERIOD} {-3 * dp}"/>\n'
+                      f'    <box material="strong" min="0 {-3 * dp}" max="{PERIOD} 0"/>')
+        motion = ""
+        bottom = -9 * dp
     else:
         floor_mat = '<rock name="floor" rho="2650" slip="noslip" contact="none"/>'
         floor_fill = f'<box material="floor" name="bed" min="0 {-3 * dp}" max="{PERIOD} 0"/>'
@@ -71,15 +84,14 @@ def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_she
 <talus version="1" name="infinite_slope" dim="2">
   <constants dp="{dp}" hdp="1.5" kernel="wendland" cfl="0.2" gravity="{G * math.sin(b):.10g} {-G * math.cos(b):.10g}"/>
   <materials>
-    <soil name="sand" rho="{RHO}" E="1e6" nu="0.3" c="0" phi="{PHI}" psi="0" cone="plane-strain-flow"
-          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" wall_shear="{wall_shear}" {damp}/>
+    {sand}
     {floor_mat}
   </materials>
   <geometry>
     {floor_fill}
     <box material="sand" min="0 0" max="{PERIOD} {H}"/>
   </geometry>
-  <domain min="0 {-6 * dp}" max="{PERIOD} {4 * H}" periodic="x"/>
+  <domain min="0 {bottom}" max="{PERIOD} {4 * H}" periodic="x"/>
   <execution tmax="{tmax}" tout="0.05" integrator="symplectic"/>
   {motion}
 </talus>
@@ -91,9 +103,10 @@ def read_snapshots(run):
     for p in snapshots.paths(run):
         with h5py.File(p, "r") as f:
             g = f["soil"]
+            sand = g["mat"][:] == 0  # the layer; a strong floor is the second soil
             out.append(dict(t=float(f.attrs["time"]), removed=int(f.attrs["removed"]),
-                            pos=g["pos"][:, :2], vel=g["vel"][:, :2], disp=g["disp"][:, :2],
-                            stress=g["stress"][:], id=g["id"][:]))
+                            pos=g["pos"][sand, :2], vel=g["vel"][sand, :2], disp=g["disp"][sand, :2],
+                            stress=g["stress"][sand], id=g["id"][sand]))
     return out
 
 
@@ -159,8 +172,9 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--only", choices=["below", "above"], default=None)
     ap.add_argument("--height", type=float, default=H, help="layer thickness (m), for controlled runs")
-    ap.add_argument("--floor", choices=["wall", "rock"], default="wall",
-                    help="the floor: wall particles, or one fixed rigid rock body")
+    ap.add_argument("--floor", choices=["wall", "rock", "strong"], default="wall",
+                    help="the floor: wall particles, one fixed rigid rock body, or a layer of soil "
+                         "that does not yield on wall particles")
     ap.add_argument("--keep", default=None, help="keep the runs in this directory")
     a = ap.parse_args()
     H = a.height
@@ -196,7 +210,8 @@ def main():
             beta = BETA_C + a.delta
             b = math.radians(beta)
             acc = G * (math.sin(b) - math.cos(b) * sphi)
-            f = figures(run_case(a.talus, tmp, "above", beta, a), beta, a.dp)
+            snaps = run_case(a.talus, tmp, "above", beta, a)
+            f = figures(snaps, beta, a.dp)
             print("above, beta = %.2f deg (tan beta = %.4f > sin phi): %d soil particles, %d removed"
                   % (beta, math.tan(b), f["n"], f["removed"]))
             print("  mean downslope speed per snapshot (mm/s): " +
@@ -219,8 +234,12 @@ def main():
                                                            "ok" if ok5 else "FAIL"))
             m = f["t"] >= a.settle + 0.1
             slope = np.polyfit(f["t"][m], f["v"][m], 1)[0]
-            print("  measured acceleration (fit from settle + 0.1 s) = %.4f m/s^2 against a = %.4f"
-                  % (slope, acc))
+            # The soil above the shear zone, wherever it sits, accelerates at a: the top quarter's
+            # mean speed, fitted over the same times.
+            vtop = np.array([s["vel"][s["pos"][:, 1] > 0.75 * H, 0].mean() for s in snaps])
+            slope_top = np.polyfit(f["t"][m], vtop[m], 1)[0]
+            print("  measured acceleration (fit from settle + 0.1 s) = %.4f m/s^2, of the top quarter %.4f, "
+                  "against a = %.4f" % (slope, slope_top, acc))
             print("  tau/sigma_n at the base (y < 10 mm) = %.4f, whole layer %.4f; sin phi = %.4f"
                   % (f["ratio_base"], f["ratio_all"], sphi))
             ok = ok and ok3 and ok4 and ok5

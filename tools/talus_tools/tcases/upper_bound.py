@@ -34,8 +34,9 @@ each the same squares:
       rigid motion over the inclusion's speed (0: bonded)
 
 The bisections themselves: python3 -m talus_tools.srf_sweep OUTDIR/N.xml --bisect 0.8 1.2 ...
-Measured (dp 0.25 m, docs/validation.md): N 0.919 +- 0.006, R 0.903 +- 0.009: the rocks lower
-the factor of safety by 1.7 %, which the theorem forbids.
+Measured (docs/validation.md, "The upper-bound check"): dp 0.25 m, N 0.919 +- 0.006, R 0.903
++- 0.009 (the rocks lower the factor of safety by 1.7 %, which the theorem forbids), S 1.065
++- 0.009, W 1.084 +- 0.009, H as W; dp 0.125 m, N and R 0.92-0.94, S 1.00-1.04.
 """
 import argparse
 import glob
