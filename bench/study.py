@@ -4,7 +4,13 @@ tools/study_cases.py at dp 0.05 m to t = 5 s, run by `talus sweep` (resumable: s
 after an interruption and it goes on), then tools/study_figures.py. Records the wall time of
 every case (sweep.csv) and of the whole study.
 
-  bench/study.py [--out out/study] [--workers 1] [--threads 2] [--dp 0.05] [--slurm]
+  bench/study.py [--out out/study] [--workers 1] [--threads 2] [--dp 0.05] [--ensemble] [--slurm]
+
+--dp sets the resolution (0.1 and 0.05 m: the study's two; 0.025 m: the finest, where the
+0.2 m rocks are 8 particles across). --ensemble adds the random placements (tools/study_cases.py
+--ensemble: 5 seeds per rock scheme at 37.5-45 deg, 3 at 25-35 deg; 97 cases in all), and the
+figures are followed by tools/study_measures.py, whose study_ensemble.csv gives each scheme,
+angle and dp as mean and spread over its seeds.
 
 With --slurm the sweep is submitted as a job array instead (talus sweep --slurm --submit);
 run bench/study.py again without --slurm once the jobs are done to draw the figures (the sweep
@@ -28,6 +34,7 @@ def main():
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--dp", type=float, default=0.05)
+    ap.add_argument("--ensemble", action="store_true", help="the random placements too (5 or 3 seeds per case)")
     ap.add_argument("--slurm", action="store_true")
     ap.add_argument("--allow-small-rocks", action="store_true",
                     help="passed to tools/study_cases.py (a dp above 0.05 m with the 0.2 m rocks)")
@@ -35,7 +42,8 @@ def main():
     talus = os.path.join(ROOT, "build", "release", "talus")
     cases = os.path.join(args.out, "cases")
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--dp", str(args.dp)]
-                   + (["--allow-small-rocks"] if args.allow_small_rocks else []),
+                   + (["--allow-small-rocks"] if args.allow_small_rocks else [])
+                   + (["--ensemble"] if args.ensemble else []),
                    check=True)
     cmd = [talus, "sweep", cases, "--out", os.path.join(args.out, "runs"), "--workers", str(args.workers),
            "--threads", str(args.threads)]
@@ -47,6 +55,9 @@ def main():
     print("study: sweep wall time %.0f s (%.2f h), exit %d" % (wall, wall / 3600, rc))
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_figures.py"), cases,
                     os.path.join(args.out, "runs"), "--time", "5", "--outdir", args.out], check=True)
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_measures.py"), cases,
+                    os.path.join(args.out, "runs"), "--time", "5", "--out", os.path.join(args.out, "study_measures.csv")],
+                   check=True, env=dict(os.environ, PYTHONPATH=os.path.join(ROOT, "tools")))
     sys.exit(rc)
 
 

@@ -4,7 +4,7 @@ parameterised slope case, expanded into the 27 cases (3 rock schemes x 9 slope a
 files that `talus sweep` runs. docs/study.md draws the geometry and gives the reasons.
 
   tools/study_cases.py OUTDIR [--dp 0.05] [--tmax 5] [--height 12] [--quick]
-                              [--angles 25,27.5,...] [--schemes N,S,H] [--seeds 1,2,3]
+                              [--angles 25,27.5,...] [--schemes N,S,H] [--seeds 1,2,3 | --ensemble]
                               [--integrator dkd] [--cfl 0.4]
 
 The case (SI units, 2D plane strain, y up):
@@ -31,6 +31,10 @@ The case (SI units, 2D plane strain, y up):
     when they fit with the same clearances and keep MIN_GAP = 0.5 rock sizes of soil from every
     rock already placed, until they cover 15.6 % of the body exactly to the rock; centres on
     multiples of PLACEMENT_LATTICE = 0.1 m, so a seed's layout is the same at every dp.
+  - with --ensemble, both: the grid cases, and the S and H cases once per seed, seeds 1 to
+    SEEDS_FAILING = 5 at the angles from FAILING_FROM = 37.5 deg (those that slide) and 1 to
+    SEEDS_STABLE = 3 at the others: 97 cases. tools/study_measures.py reduces each scheme,
+    angle and dp at random to a mean and a spread (study_ensemble.csv).
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
 Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
 across (docs/validation.md, "How small a rock the coupling resolves": a disc's drag is within
@@ -57,6 +61,9 @@ RATIO = 0.156
 # probe's particles (within 1.2 dp) are soil at both resolutions of the study, dp 0.1 and
 # 0.05 m. How near a rock a probe sits is otherwise left to the grid, as in a rock field.
 PROBE_GAP = 0.1
+# The ensemble (--ensemble): seeds per rock scheme at the angles that fail (from FAILING_FROM,
+# where the slopes of the study slide metres) and at those that stand.
+FAILING_FROM, SEEDS_FAILING, SEEDS_STABLE = 37.5, 5, 3
 # Random placement (--seeds): the least soil between two rocks, as a fraction of the rock size
 # (0.1 m for the 0.2 m rocks, 2 particles at dp 0.05 m; 0.2 m for the 0.4 m rocks), so that the
 # soil between any two rocks is resolved; at 15.6 % cover random sequential addition still
@@ -241,6 +248,10 @@ def main():
     ap.add_argument("--seeds", default="",
                     help="comma-separated ints: the S and H cases once per seed with rocks placed at random "
                          "(NAME_rSEED.xml) instead of on the grid; the N cases once")
+    ap.add_argument("--ensemble", action="store_true",
+                    help="besides the grid, the S and H cases at random once per seed: seeds 1-%d at the "
+                         "failing angles (%g deg and steeper), 1-%d at the others" % (SEEDS_FAILING, FAILING_FROM,
+                                                                                     SEEDS_STABLE))
     ap.add_argument("--allow-small-rocks", action="store_true",
                     help="accept rocks fewer than %d particles across" % MIN_ROCK_PARTICLES)
     args = ap.parse_args()
@@ -269,11 +280,19 @@ def main():
         seeds = [int(v) for v in args.seeds.split(",")] if args.seeds else [None]
     except ValueError:
         sys.exit("study_cases.py: error: --seeds takes comma-separated integers")
+    if args.ensemble and args.seeds:
+        sys.exit("study_cases.py: error: --ensemble chooses the seeds itself; give it or --seeds, not both")
+
+    def seeds_at(theta):
+        """The grid, then the ensemble's seeds (--ensemble), or the seeds given (--seeds)."""
+        if not args.ensemble:
+            return seeds
+        return [None] + list(range(1, (SEEDS_FAILING if theta >= FAILING_FROM - 1e-9 else SEEDS_STABLE) + 1))
     os.makedirs(args.outdir, exist_ok=True)
     rows = ["case,scheme,angle_deg,height_m,rocks,blending_ratio,pitch_m,seed"]
     for s in schemes:
         for t in angles:
-            for seed in seeds if SCHEMES[s] else [None]:
+            for seed in seeds_at(t) if SCHEMES[s] else [None]:
                 try:
                     name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout,
                                                           args.every, args.integrator, args.cfl, seed)

@@ -10,14 +10,21 @@ SWEEP_OUT/NAME/sweep.done exists; the others are listed and left out. For each f
 it reads the snapshot whose time is nearest --time (and says which time it used) and writes
 one row of FILE (default SWEEP_OUT/study_measures.csv):
 
-  case, scheme, angle_deg, dp, time_s,
+  case, scheme, angle_deg, dp, seed, placement, time_s          seed: empty on the grid;
+                                                               placement: grid or random
   P1w_ux, P1w_uy, P1w_R, P1w_n, P2w_ux, P2w_uy, P2w_R, P2w_n   window probes (m; particles)
   runout_m, front_advance_m                                    toe run-out, its advance since t = 0
   displaced_area_m2, slip_depth_m                              area slid, slip depth below P1
   P1_R, P2_R                                                   the material probes (probes.csv)
                                                                at the sample nearest time_s
 
-The geometry (P1, P2, toe, H, dp) is read from each case file. Prints the table. Errors print
+and one row per ensemble, the runs of one scheme, angle, dp and placement (the seeds of
+tools/study_cases.py --seeds; a grid run is an ensemble of one), to FILE's study_ensemble.csv:
+
+  scheme, angle_deg, dp, placement, n, members, then per measure of ENSEMBLE_MEASURES its
+  _mean, _sd (sample standard deviation, 0 for one run), _min and _max (talus_tools.ensemble)
+
+The geometry (P1, P2, toe, H, dp) is read from each case file. Prints the tables. Errors print
 one line to stderr and exit 1. numpy and h5py only.
 """
 import argparse
@@ -27,12 +34,16 @@ import sys
 
 import numpy as np
 
-from talus_tools import ReadError
+from talus_tools import ReadError, ensemble
 from talus_tools import probes as probes_csv
 from talus_tools import slope_measures as sm
 from talus_tools import study_list
 
-HEADER = ["case", "scheme", "angle_deg", "dp", "time_s"] + list(sm.COLUMNS) + ["P1_R", "P2_R"]
+HEADER = ["case", "scheme", "angle_deg", "dp", "seed", "placement", "time_s"] + list(sm.COLUMNS) + ["P1_R", "P2_R"]
+# The measures an ensemble reduces to a mean and a spread.
+ENSEMBLE_KEYS = ("scheme", "angle_deg", "dp", "placement")
+ENSEMBLE_MEASURES = ("P1w_R", "P2w_R", "runout_m", "front_advance_m", "displaced_area_m2", "slip_depth_m",
+                     "P1_R", "P2_R")
 
 
 def fail(msg):
@@ -88,7 +99,8 @@ def main():
             print(f"study_measures.py: warning: {c}: probes.csv's nearest sample is at t = {tp:g} s, "
                   f"the snapshot at {v['time_s']:g} s", file=sys.stderr)
         print(f"{c}: t = {v['time_s']:g} s ({os.path.basename(v['snapshot'])}, nearest to --time {args.time:g})")
-        vals = [c, m["scheme"], m["angle_deg"], fmt(geo.dp), fmt(v["time_s"])] + \
+        seed = m.get("seed") or ""
+        vals = [c, m["scheme"], m["angle_deg"], fmt(geo.dp), seed, ensemble.placement(seed), fmt(v["time_s"])] + \
                [fmt(v[k]) for k in sm.COLUMNS] + [fmt(p1r), fmt(p2r)]
         rows.append(vals)
         table.append((c, v, p1r, p2r))
@@ -106,9 +118,23 @@ def main():
         print("%-7s %6g %8.4f %8.4f %5d %8.4f %8.4f %5d %8.3f %8.3f %9.2f %7.3f" % (
             c, v["time_s"], v["P1w_R"], p1r, v["P1w_n"], v["P2w_R"], p2r, v["P2w_n"], v["runout_m"],
             v["front_advance_m"], v["displaced_area_m2"], v["slip_depth_m"]))
+    groups = ensemble.reduce([dict(zip(HEADER, r)) for r in rows], ENSEMBLE_KEYS, ENSEMBLE_MEASURES)
+    out_e = os.path.join(os.path.dirname(os.path.abspath(out)), "study_ensemble.csv")
+    with open(out_e, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(ensemble.columns(ENSEMBLE_KEYS, ENSEMBLE_MEASURES))
+        for g in groups:
+            w.writerow([g[k] if isinstance(g[k], str) else fmt(g[k])
+                        for k in ensemble.columns(ENSEMBLE_KEYS, ENSEMBLE_MEASURES)])
+    print("%-3s %6s %6s %-7s %3s %18s %18s %16s" % ("", "angle", "dp", "layout", "n", "P1w_R mean +- sd",
+                                                    "P2w_R mean +- sd", "area mean +- sd"))
+    for g in groups:
+        print("%-3s %6s %6s %-7s %3d %10.4f +- %.4f %10.4f +- %.4f %9.2f +- %.2f" % (
+            g["scheme"], g["angle_deg"], g["dp"], g["placement"], g["n"], g["P1w_R_mean"], g["P1w_R_sd"],
+            g["P2w_R_mean"], g["P2w_R_sd"], g["displaced_area_m2_mean"], g["displaced_area_m2_sd"]))
     if unfinished:
         print("not finished (no sweep.done), left out: " + ", ".join(unfinished))
-    print(f"wrote {out}")
+    print(f"wrote {out} and {out_e}")
 
 
 if __name__ == "__main__":

@@ -198,6 +198,24 @@ def slope_measures_checks(check, work):
               "slope_measures: geometry of %s: P1 %s, P2 %s, toe %.6f, H %g, dp %g" % (name, g.p1, g.p2, g.x_toe, g.H, g.dp))
 
 
+def ensemble_checks(check):
+    """talus_tools.ensemble on made-up rows with known statistics."""
+    from talus_tools import ensemble
+    rows = [dict(case="H45_r1", scheme="H", angle="45", P="1.0"), dict(case="N45", scheme="N", angle="45", P="2.0"),
+            dict(case="H45_r2", scheme="H", angle="45", P="2.0"), dict(case="H45_r3", scheme="H", angle="45", P="6.0"),
+            dict(case="H45_r4", scheme="H", angle="45", P="nan")]
+    g = ensemble.reduce(rows, ("scheme", "angle"), ("P",))
+    check([x["scheme"] for x in g] == ["H", "N"] and g[0]["n"] == 4 and g[0]["members"] == "H45_r1 H45_r2 H45_r3 H45_r4",
+          "ensemble: groups in order of first appearance, n and members: %s" % [(x["scheme"], x["n"]) for x in g])
+    # 1, 2, 6 (the NaN left out): mean 3, sample sd sqrt(((-2)^2 + 1 + 9) / 2) = sqrt(7).
+    check(abs(g[0]["P_mean"] - 3) < 1e-12 and abs(g[0]["P_sd"] - 7 ** 0.5) < 1e-12 and g[0]["P_min"] == 1
+          and g[0]["P_max"] == 6, "ensemble: mean 3, sd sqrt 7, min 1, max 6: %s" % g[0])
+    check(g[1]["n"] == 1 and g[1]["P_mean"] == 2 and g[1]["P_sd"] == 0, "ensemble: one run has sd 0")
+    check(ensemble.placement("") == "grid" and ensemble.placement("3") == "random", "ensemble: placement of a seed")
+    check(ensemble.columns(("scheme",), ("P",)) == ["scheme", "n", "members", "P_mean", "P_sd", "P_min", "P_max"],
+          "ensemble: the table's columns")
+
+
 def upper_bound_checks(check, talus, work):
     """The upper-bound check's schemes: each case generates, and each control is what it says
     (S: the squares filled with a second, strong soil; H: every rock held by a motion)."""
@@ -311,6 +329,7 @@ def main():
             except ReadError as e:
                 check(name in str(e) and "\n" not in str(e), "%s: %s" % (what, e))
         upper_bound_checks(check, talus, work)
+        ensemble_checks(check)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print("talus_tools readers: %s" % ("ok" if not failed else "%d failed" % len(failed)))

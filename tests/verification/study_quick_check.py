@@ -7,7 +7,9 @@ more the steeper the slope (the elastic response to gravity; the failure itself 
 study). Also, from the case files alone: in all 27 cases at dp 0.1 and 0.05 m, no probe lies
 within 0.1 m of a rock (tools/study_cases.py, PROBE_GAP), so every probe follows soil; and the
 random placement (--seeds) on S and H at 40 and 45 deg: the same rocks at dp 0.1 and 0.05 m for
-one seed, other rocks for another, the clearance between rocks, the cover, the probe gaps.
+one seed, other rocks for another, the clearance between rocks, the cover, the probe gaps; and
+the ensemble path: two seeds of H45 run, measured and reduced to a mean and a spread
+(tools/study_measures.py's study_ensemble.csv).
 
 --angles A,B,...: only those slope angles, each with the three schemes (3 x the number of angles
 cases); without it all 27 cases. CTest runs 25 and 45 deg in the release build (6 cases, every
@@ -107,6 +109,38 @@ def random_placement(work):
     return problems
 
 
+def ensemble_path(talus, work):
+    """Two seeds of one scheme at one angle (H45_r1, H45_r2, quick mode) through the ensemble
+    path: talus sweep, tools/study_measures.py, its study_ensemble.csv. The ensemble's row has
+    n = 2, both members, and the mean, sample standard deviation (|a - b| / sqrt 2), min and max
+    of the two runs' P1w_R to 1e-5 m (the CSV's 6 digits); the two runs differ (other rocks)."""
+    cases, out = os.path.join(work, "ens_cases"), os.path.join(work, "ens_out")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--quick", "--schemes", "H",
+                    "--angles", "45", "--seeds", "1,2"], check=True, stdout=subprocess.DEVNULL)
+    r = subprocess.run([talus, "sweep", cases, "--out", out, "--workers", "2", "--threads", "1", "--quiet"])
+    if r.returncode:
+        return [f"ensemble: talus sweep exited {r.returncode}"]
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "tools"))
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_measures.py"), cases, out, "--time", "0.1"],
+                   check=True, stdout=subprocess.DEVNULL, env=env)
+    runs = {x["case"]: x for x in csv.DictReader(open(os.path.join(out, "study_measures.csv")))}
+    groups = list(csv.DictReader(open(os.path.join(out, "study_ensemble.csv"))))
+    problems = []
+    if sorted(runs) != ["H45_r1", "H45_r2"] or any(x["placement"] != "random" for x in runs.values()):
+        return [f"ensemble: study_measures.csv has {sorted(runs)}, not H45_r1 and H45_r2 placed at random"]
+    if len(groups) != 1 or groups[0]["n"] != "2" or groups[0]["members"] != "H45_r1 H45_r2":
+        return [f"ensemble: study_ensemble.csv has {[(g['scheme'], g['n'], g['members']) for g in groups]}"]
+    a, b = (float(runs[c]["P1w_R"]) for c in ("H45_r1", "H45_r2"))
+    g = groups[0]
+    want = {"mean": (a + b) / 2, "sd": abs(a - b) / np.sqrt(2), "min": min(a, b), "max": max(a, b)}
+    for k, v in want.items():
+        if abs(float(g["P1w_R_" + k]) - v) > 1e-5:
+            problems.append(f"ensemble: P1w_R_{k} {g['P1w_R_' + k]}, the two runs give {v:.6g}")
+    if a == b:
+        problems.append("ensemble: seeds 1 and 2 give the same P1w_R")
+    return problems
+
+
 def main():
     talus = sys.argv[1]
     work = sys.argv[sys.argv.index("--keep") + 1] if "--keep" in sys.argv else tempfile.mkdtemp(prefix="talus_study_")
@@ -136,11 +170,13 @@ def main():
             problems.append(f"{f} missing or empty")
     problems += probes_in_soil(work)
     problems += random_placement(work)
+    problems += ensemble_path(talus, work)
     for s in "NSH":
         r1 = [float(x["P1_R"]) for x in sorted((x for x in rows if x["scheme"] == s), key=lambda x: float(x["angle_deg"]))]
         if any(b < a for a, b in zip(r1, r1[1:])):
             problems.append(f"scheme {s}: P1 displacement does not grow with the angle: {r1}")
-    print(f"study quick mode: {ncases} cases, " + ("all finished, table and figures written, P1 grows with the angle"
+    print(f"study quick mode: {ncases} cases, " + ("all finished, table and figures written, P1 grows with the angle, "
+                                                   "the ensemble of two seeds reduced"
                                            if not problems else "; ".join(problems)))
     sys.exit(1 if problems else 0)
 
