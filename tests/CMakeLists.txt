@@ -34,7 +34,7 @@ talus_gtest(unit_tests unit
   unit/test_artificial_stress_factor.cpp)
 target_link_libraries(unit_tests PRIVATE nlohmann_json::nlohmann_json)
 if("soil" IN_LIST TALUS_MODULES)
-  target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp
+  target_sources(unit_tests PRIVATE unit/test_drucker_prager.cpp unit/test_mu_i_friction.cpp unit/test_rock_barrier.cpp unit/test_rock_skin.cpp
     unit/test_hourglass.cpp unit/test_wall_shear.cpp
     unit/test_soil_models.cpp unit/test_strain_softening.cpp)
 endif()
@@ -187,6 +187,12 @@ if("soil" IN_LIST TALUS_MODULES)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
             $<TARGET_FILE:talus> --only below --dp 0.01 --hourglass 0 --tmax 0.6 --wall-shear equilibrium)
   set_tests_properties(infinite_slope_wall_shear_hdp8 PROPERTIES LABELS verification)
+  # The same thin layer on a held rock floor with rock_stress="skin": the skin carries the sand's
+  # strength where Adami's rock face does not (the layer flows at 7 mm/s on it).
+  add_test(NAME infinite_slope_rock_skin_hdp8
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
+            $<TARGET_FILE:talus> --only below --dp 0.01 --hourglass 0 --tmax 0.6 --floor rock --rock-stress skin)
+  set_tests_properties(infinite_slope_rock_skin_hdp8 PROPERTIES LABELS verification)
   add_test(NAME infinite_slope_dp5mm
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/infinite_slope_check.py
             $<TARGET_FILE:talus>)

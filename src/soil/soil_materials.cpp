@@ -48,6 +48,9 @@ void check_soil_set(const std::vector<XmlElem>& where, const std::vector<SoilPar
       if (ps[k].wall_shear)
         where[k].fail("wall_shear=\"equilibrium\": written for a case with one soil material "
                       "(its limit is one cone)");
+      if (ps[k].rock_skin)
+        where[k].fail("rock_stress=\"skin\": written for a case with one soil material "
+                      "(the skin takes that soil's elastic moduli)");
     }
 }
 
@@ -190,6 +193,10 @@ void SoilModule<D>::log_material(std::ostream& os, const Material& m) const {
      << "  wall stress = "
      << (p.wall_shear ? "equilibrium (Adami's isotropic term and the shear traction along no-slip walls)"
                        : "adami (the isotropic hydrostatic term)")
+     << "\n"
+     << "  rock stress = "
+     << (p.rock_skin ? "skin (each rock particle: the body's velocity and its own elastic stress)"
+                     : "adami (extrapolated stress, mirrored velocity)")
      << "\n"
      << "  stress diffusion zeta = " << p.stress_diffusion
      << (p.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p.k0) + ")" : " (off)")

@@ -20,6 +20,7 @@
 #include "core/wall_extrapolation.hpp"
 #include "soil/hourglass.hpp"
 #include "soil/rock_barrier.hpp"
+#include "soil/rock_skin.hpp"
 #include "soil/soil_materials.hpp"
 #include "soil/wall_shear.hpp"
 
@@ -93,6 +94,46 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
   }
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
   set_barrier_radii(sim);
+  if (p_.rock_skin) {
+    if (dkd_)
+      throw InputError("soil: rock_stress=\"skin\" is written for the 'symplectic' integrator, not 'dkd'");
+    std::uint32_t nid = 0;
+    for (std::uint32_t id : sim.solids.id()) nid = std::max(nid, id + 1);
+    skin_.assign(nid, Sym3{});
+    skin_n_.assign(nid, Sym3{});
+    dskin_.assign(nid, Sym3{});
+    skin_ready_ = false;  // a resumed run gets it back from the snapshot (restore_state)
+  }
+}
+
+template <int D>
+typename Module<D>::Fields SoilModule<D>::state() const {
+  std::vector<double> a, b;
+  a.reserve(6 * skin_.size());
+  b.reserve(6 * skin_.size());
+  for (std::size_t k = 0; k < skin_.size(); ++k)
+    for (int c = 0; c < 6; ++c) {
+      a.push_back(skin_[k].c[c]);
+      b.push_back(skin_n_[k].c[c]);
+    }
+  return {{"skin", {6, a}}, {"skin_n", {6, b}}, {"ready", {1, {skin_ready_ ? 1.0 : 0.0}}}};
+}
+
+template <int D>
+void SoilModule<D>::restore_state(Simulation<D>&, const typename Module<D>::Fields& f) {
+  auto need = [&](const char* key, int nc, std::size_t rows) -> const std::vector<double>& {
+    auto it = f.find(key);
+    if (it == f.end() || it->second.first != nc || it->second.second.size() != rows * nc)
+      throw InputError(std::string("snapshot: soil skin state '") + key + "' missing or malformed");
+    return it->second.second;
+  };
+  const auto &a = need("skin", 6, skin_.size()), &b = need("skin_n", 6, skin_.size());
+  for (std::size_t k = 0; k < skin_.size(); ++k)
+    for (int c = 0; c < 6; ++c) {
+      skin_[k].c[c] = a[6 * k + c];
+      skin_n_[k].c[c] = b[6 * k + c];
+    }
+  skin_ready_ = need("ready", 1, 1)[0] != 0;
 }
 
 template <int D>
@@ -163,6 +204,12 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
   const Vec<D> gravity = sim.gravity;
   const Vec<D>* acc_s = sim.solid_acc.data();
   const bool wall_shear = p_.wall_shear;
+  const bool skin = p_.rock_skin;
+  const std::int32_t* body_of = sim.solid_body.data();
+  const std::uint32_t* sid = s.id().data();
+  const double* vol = vol_.data();
+  const double vol_w = std::pow(sim.dp, D);
+  const double r2max = kernel.support() * kernel.support();
   // The fit along the wall needs its offsets to spread by at least 0.2 h (a kernel holds
   // about h / dp particles each side of the wall particle along it).
   const double min_var = 0.04 * sim.h * sim.h;
@@ -175,7 +222,15 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
     Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
     std::array<Vec<D>, 6> ssd;
     ssd.fill(Vec<D>::Zero());
+    // The skin (soil/rock_skin.hpp): the rock particle's velocity gradient over the soil.
+    const bool skin_w = skin && body_of[w] >= 0;
+    Eigen::Matrix3d Lw = Eigen::Matrix3d::Zero();
     for_each_in_support<D>(grid_.grid(), kernel, per, xs[w], x, [&](std::uint32_t f, double W, const Vec<D>& dx) {
+      if (skin_w) {
+        const double F = kernel.F(dx.norm());  // grad_w W_wf = F dx, dx = x_w - x_f
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) Lw(a, b) -= vol[f] * (vs[w][a] - v[f][a]) * F * dx[b];
+      }
       sum.add_velocity(W, v[f]);
       if constexpr (!kStress) return;
       ss = sym_axpy(ss, W, sig[f]);
@@ -199,7 +254,9 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       // surface, and made a geostatic column 25x less accurate (3.5 % against 0.14 %).
       const Vec<D> vs_avg = sum.v / sw;
       const bool noslip_w = noslip[mat_s[w]];
-      vext[w] = noslip_w ? noslip_wall_velocity<D>(vs[w], vs_avg) : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
+      vext[w] = skin_w     ? vs[w]
+                : noslip_w ? noslip_wall_velocity<D>(vs[w], vs_avg)
+                           : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
       if constexpr (!kStress) continue;
       Sym3 sigw = sym_axpy(Sym3{}, 1.0 / sw, ss);
       // Pressure increase towards the wall (Eq. 27 without the continuum's own pressure);
@@ -226,12 +283,33 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         // components, so that they cancel in the pair sum sigma_i + sigma_w.
         sigw = reflect(sigw, normal[w]);
       }
+      if (skin_w) {
+        // The particles of its own body complete the support; moving rigidly, they add its spin.
+        sim.solid_grid.for_each_range(xs[w], [&](std::uint32_t b0, std::uint32_t e0) {
+          for (std::uint32_t k = b0; k < e0; ++k) {
+            if (k == w || body_of[k] != body_of[w]) continue;
+            const Vec<D> d = per.delta(xs[w], xs[k]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= r2max) continue;
+            const double F = kernel.F(std::sqrt(r2));
+            for (int a = 0; a < D; ++a)
+              for (int b = 0; b < D; ++b) Lw(a, b) -= vol_w * (vs[w][a] - vs[k][a]) * F * d[b];
+          }
+        });
+        Sym3& sk = skin_[sid[w]];
+        if (!skin_ready_) sk = sigw;  // the first evaluation: Adami's extrapolation
+        dskin_[sid[w]] = soil::skin_stress_rate(sk, Lw, el_);
+        sigw = sk;
+      }
       stress[w] = sigw;
     } else {
       if constexpr (kStress) stress[w] = Sym3{};
       vext[w] = vs[w];
+      if (skin_w) dskin_[sid[w]] = Sym3{};  // no soil in reach: the skin rests
     }
   }
+  if constexpr (kStress)
+    if (skin) skin_ready_ = true;
 }
 
 template <int D>
@@ -741,6 +819,11 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
     stress_[i] = sym_axpy(stress_[i], 0.5 * dt, dstress_[i]);
     mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
   }
+  // The rock particles' skin (rock_stress="skin"), as the soil's stress: to t^n + dt/2.
+  for (std::size_t k = 0; k < skin_.size(); ++k) {
+    skin_n_[k] = skin_[k];
+    skin_[k] = sym_axpy(skin_[k], 0.5 * dt, dskin_[k]);
+  }
 }
 
 template <int D>
@@ -758,6 +841,8 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
     stress_[i] = sym_axpy(stress_n_[i], dt, dstress_[i]);
     eps_p_[i] += mat_of(i).model->admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm[lmat_[i]];
   }
+  // The skin, with the rate at the half step.
+  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], dt, dskin_[k]);
 }
 
 // "dkd" (core/simulation.cpp): x' = x^n + dt/2 v^n, sigma' and rho' with the rates of the

@@ -48,6 +48,10 @@ class SoilModule final : public Module<D> {
   void velocity_rates(Simulation<D>& sim) override;
   void finish_step(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
+  // rock_stress="skin": the rock particles' skin stress (and its value at t^n), by solid id.
+  std::string state_name() const override { return p_.rock_skin ? "soil_skin" : ""; }
+  typename Module<D>::Fields state() const override;
+  void restore_state(Simulation<D>& sim, const typename Module<D>::Fields& f) override;
   void reset_neighbours() override { grid_.invalidate(); }
   // Across a periodic seam the reference position moves with the particle, so that disp stays
   // the distance travelled.
@@ -202,6 +206,11 @@ class SoilModule final : public Module<D> {
   soil::DpConstants dp_;       // the model's cone in force now (select_strength)
   double srf_now_ = 0;         // the strength reduction factor dp_ has
   soil::ElasticModuli el_;
+  // The skin of the rock particles (rock_stress="skin", soil/rock_skin.hpp), indexed by solid id
+  // (the solids are re-sorted): its stress, that at t^n, and its rate; skin_ready_ once the
+  // first force evaluation has set it from Adami's extrapolation.
+  std::vector<Sym3> skin_, skin_n_, dskin_;
+  bool skin_ready_ = false;
   double cp_ = 0;        // P-wave speed (the largest of the materials')
   double art_n_ = 0;     // artificial stress exponent used
   double w_dp_ = 0;      // W(dp), for f_ij = (W_ij / W(dp))^n

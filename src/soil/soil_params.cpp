@@ -50,6 +50,7 @@ SoilParams parse_soil(const XmlElem& e, const Constants& cst) {
   p.stress_diffusion = e.num_in("stress_diffusion", 0.0, 0, 10);
   p.hourglass = e.num_in("hourglass", 0.0, 0, 1);
   p.wall_shear = e.choice("wall_shear", "adami", {"adami", "equilibrium"}) == "equilibrium";
+  p.rock_skin = e.choice("rock_stress", "adami", {"adami", "skin"}) == "skin";
   p.gradient_correction = e.choice("gradient_correction", "none", {"none", "bonet-lok"}) == "bonet-lok";
   const std::string k0 = e.str("k0", "jaky");
   double k0v = 0;

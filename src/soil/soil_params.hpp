@@ -41,6 +41,11 @@ struct SoilParams {
   // only (false), or with the shear traction that equilibrium adds along the wall
   // (soil/wall_shear.hpp; wall_shear="equilibrium").
   bool wall_shear = false;
+  // What a rock particle (a rigid body's, not a wall's) shows the soil: Adami's extrapolated
+  // stress and mirrored velocity (false), or a skin (true, rock_stress="skin"): the body's own
+  // velocity and a stress of its own that evolves as the soil's elastic law drives it
+  // (soil/rock_skin.hpp).
+  bool rock_skin = false;
   // Bonet & Lok 1999 corrected kernel gradient in the stress term of the momentum equation,
   // which makes the soil conserve angular momentum (docs/case-format.md); off by default.
   bool gradient_correction = false;

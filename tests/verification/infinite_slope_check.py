@@ -4,7 +4,8 @@
 
   infinite_slope_check.py TALUS_EXE [--dp 0.005] [--delta 2] [--hourglass 0.05]
                           [--damping 0.02] [--settle 0.1] [--tmax 1.0] [--only below|above]
-                          [--height 0.08] [--floor wall|rock|strong] [--keep DIR]
+                          [--height 0.08] [--floor wall|rock|strong]
+                          [--rock-stress adami|skin] [--keep DIR]
 
 Theory. Soil rho 2650, E 1 MPa, nu 0.3, c = 0, phi = 30 deg, psi = 0, cone plane-strain-flow
 (for psi = 0: alpha_phi = sin(phi)/3, k_c = c cos(phi)). The layer's equilibrium is exact:
@@ -54,13 +55,14 @@ G = 9.81
 BETA_C = math.degrees(math.atan(math.sin(math.radians(PHI))))
 
 
-def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_shear="adami"):
+def make_case(beta, dp, hourglass, damping, settle, tmax, floor="wall", wall_shear="adami", rock_stress="adami"):
     b = math.radians(beta)
     damp = ('damping="%g" damping_until="%g"' % (damping, settle)) if damping > 0 else ""
     # The floor: fixed wall particles, or one rigid rock body across the whole period held in
     # place by a prescribed motion (zero velocity), to check rocks carry the walls' shear.
     sand = (f'<soil name="sand" rho="{RHO}" E="1e6" nu="0.3" c="0" phi="{PHI}" psi="0" cone="plane-strain-flow"\n'
-            f'          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" wall_shear="{wall_shear}" {damp}/>')
+            f'          plasticity="bui-rate" visco="0.1" k0="1" hourglass="{hourglass}" wall_shear="{wall_shear}"'
+            f' rock_stress="{rock_stress}" {damp}/>')
     bottom = -6 * dp
     if floor == "wall":
         floor_mat = '<wall name="floor" slip="noslip"/>'
@@ -112,7 +114,8 @@ def read_snapshots(run):
 
 def run_case(exe, tmp, name, beta, a):
     case = os.path.join(tmp, name + ".xml")
-    open(case, "w").write(make_case(beta, a.dp, a.hourglass, a.damping, a.settle, a.tmax, a.floor, a.wall_shear))
+    open(case, "w").write(make_case(beta, a.dp, a.hourglass, a.damping, a.settle, a.tmax, a.floor, a.wall_shear,
+                                    a.rock_stress))
     out = os.path.join(tmp, name)
     subprocess.run([exe, "gencase", case, out, "--force"], check=True, stdout=subprocess.DEVNULL)
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
@@ -166,6 +169,8 @@ def main():
     ap.add_argument("--hourglass", type=float, default=0.05)
     ap.add_argument("--wall-shear", choices=["adami", "equilibrium"], default="adami",
                     help="the soil's wall_shear: the stress it sees in the floor")
+    ap.add_argument("--rock-stress", choices=["adami", "skin"], default="adami",
+                    help="the soil's rock_stress: what a rock floor (--floor rock) shows the sand")
     ap.add_argument("--damping", type=float, default=0.02)
     ap.add_argument("--settle", type=float, default=0.1)
     ap.add_argument("--tmax", type=float, default=1.0)

@@ -2,7 +2,8 @@
 """Checkpoint and resume: a run killed with SIGKILL at a random
 moment and continued with `talus run --resume` ends bitwise identical to an uninterrupted run
 with the same thread count: every snapshot array (fluid: pos, vel, rho, p; soil: also stress
-and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles;
+and eps_p, and grad_v with hourglass control; rocks: the bodies' state and the rock particles,
+and with rock_stress="skin" the rock particles' skin stress;
 DEM: the contacts' springs; with integrator="dkd" also the rates the next step starts from;
 with two soil materials, each particle's material), the probe, body and contact series and parts.xmf. Leftover temporaries are cleaned up. The
 "dkd" case is also resumed from its first snapshot, written before any step. The killed run
@@ -44,6 +45,9 @@ CASES = {
                   {'dp="0.002"': 'dp="0.008"', 'tmax="1.0"': 'tmax="0.3"', 'radius="0.003"': 'radius="0.01"'}),
     # Rocks in sand: the bodies' state (/bodies) and the moving solids (group rock) must resume.
     "rock": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"'}),
+    # Rocks with rock_stress="skin": each rock particle's skin stress (/soil_skin) must resume.
+    "rock_skin": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"',
+                                    'k0="jaky"/>': 'k0="jaky" rock_stress="skin"/>'}),
     # A footing driven into soil with hourglass control: the velocity gradient the control reads
     # from the last evaluation (soil/grad_v) must resume too.
     "soil_hourglass": ("footing_prandtl.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="2"': 'tmax="0.3"'}),
@@ -71,6 +75,10 @@ FIELDS = {
     "rock": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")],
+    "rock_skin": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
+    + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
+    + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")]
+    + [f"soil_skin/{f}" for f in ("skin", "skin_n", "ready")],
     "dem": [f"soil/{f}" for f in ("pos", "vel", "stress", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "contact_force", "contact_pair",
