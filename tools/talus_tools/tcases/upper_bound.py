@@ -19,6 +19,7 @@ each the same squares:
      load, so S is the coupling-free reference for R.
 
   python3 -m talus_tools.tcases.upper_bound cases OUTDIR [--dp 0.25] [--srf 0.88,0.9,...]
+                                                     [--rock-stress adami|skin]
       writes OUTDIR/N.xml and OUTDIR/R.xml, and with --srf one case per scheme and factor,
       OUTDIR/{N,R,W,H,S}_srf_F.xml, set up as talus_tools.srf_sweep sets its runs up (reduction from
       1 s over 1 s, to 5 s): a set that `talus sweep` runs and resumes
@@ -200,6 +201,8 @@ def main():
     c.add_argument("outdir")
     c.add_argument("--dp", type=float, default=0.25)
     c.add_argument("--srf", default="")
+    c.add_argument("--rock-stress", choices=["adami", "skin"], default="adami",
+                   help="the clay's rock_stress: what the rocks of R and H show the soil")
     j = sub.add_parser("judge")
     j.add_argument("sweep_out")
     i = sub.add_parser("inclusions")
@@ -215,6 +218,8 @@ def main():
         os.makedirs(args.outdir, exist_ok=True)
         for s in SCHEMES:
             xml = scheme_xml(s, args.dp)
+            if args.rock_stress != "adami" and s in ("R", "H"):
+                xml = xml.replace('<soil name="clay" ', '<soil name="clay" rock_stress="%s" ' % args.rock_stress, 1)
             open(os.path.join(args.outdir, s + ".xml"), "w").write(xml)
             for f in (float(v) for v in args.srf.split(",") if v):
                 open(os.path.join(args.outdir, "%s_srf_%.4f.xml" % (s, f)), "w").write(srf_xml(xml, f))
