@@ -95,8 +95,6 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
   set_barrier_radii(sim);
   if (p_.rock_skin) {
-    if (dkd_)
-      throw InputError("soil: rock_stress=\"skin\" is written for the 'symplectic' integrator, not 'dkd'");
     std::uint32_t nid = 0;
     for (std::uint32_t id : sim.solids.id()) nid = std::max(nid, id + 1);
     skin_.assign(nid, Sym3{});
@@ -108,15 +106,18 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
 
 template <int D>
 typename Module<D>::Fields SoilModule<D>::state() const {
-  std::vector<double> a, b;
+  // With "dkd" the next step starts from the rate of the last velocity pass: it goes too.
+  std::vector<double> a, b, r;
   a.reserve(6 * skin_.size());
   b.reserve(6 * skin_.size());
+  r.reserve(6 * skin_.size());
   for (std::size_t k = 0; k < skin_.size(); ++k)
     for (int c = 0; c < 6; ++c) {
       a.push_back(skin_[k].c[c]);
       b.push_back(skin_n_[k].c[c]);
+      r.push_back(dskin_[k].c[c]);
     }
-  return {{"skin", {6, a}}, {"skin_n", {6, b}}, {"ready", {1, {skin_ready_ ? 1.0 : 0.0}}}};
+  return {{"skin", {6, a}}, {"skin_n", {6, b}}, {"dskin", {6, r}}, {"ready", {1, {skin_ready_ ? 1.0 : 0.0}}}};
 }
 
 template <int D>
@@ -127,11 +128,13 @@ void SoilModule<D>::restore_state(Simulation<D>&, const typename Module<D>::Fiel
       throw InputError(std::string("snapshot: soil skin state '") + key + "' missing or malformed");
     return it->second.second;
   };
-  const auto &a = need("skin", 6, skin_.size()), &b = need("skin_n", 6, skin_.size());
+  const auto &a = need("skin", 6, skin_.size()), &b = need("skin_n", 6, skin_.size()),
+             &r = need("dskin", 6, skin_.size());
   for (std::size_t k = 0; k < skin_.size(); ++k)
     for (int c = 0; c < 6; ++c) {
       skin_[k].c[c] = a[6 * k + c];
       skin_n_[k].c[c] = b[6 * k + c];
+      dskin_[k].c[c] = r[6 * k + c];
     }
   skin_ready_ = need("ready", 1, 1)[0] != 0;
 }
@@ -170,7 +173,9 @@ void SoilModule<D>::prepare(Simulation<D>& sim) {
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
     with_periodic(sim.periodic, [&](const auto& per) {
       // The velocity pass of "dkd" reads the walls' velocity only.
-      if (sim.forces_pass)
+      // A skin starts from the extrapolated stress: the first pass extrapolates it, also when
+      // it is a velocity pass ("dkd").
+      if (sim.forces_pass || (p_.rock_skin && !skin_ready_))
         this->template extrapolate_walls<true>(sim, k, per);
       else
         this->template extrapolate_walls<false>(sim, k, per);
@@ -257,7 +262,25 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       vext[w] = skin_w     ? vs[w]
                 : noslip_w ? noslip_wall_velocity<D>(vs[w], vs_avg)
                            : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
-      if constexpr (!kStress) continue;
+      if (skin_w) {
+        // The particles of its own body complete the support; moving rigidly, they add its spin.
+        sim.solid_grid.for_each_range(xs[w], [&](std::uint32_t b0, std::uint32_t e0) {
+          for (std::uint32_t k = b0; k < e0; ++k) {
+            if (k == w || body_of[k] != body_of[w]) continue;
+            const Vec<D> d = per.delta(xs[w], xs[k]);
+            const double r2 = d.squaredNorm();
+            if (r2 >= r2max) continue;
+            const double F = kernel.F(std::sqrt(r2));
+            for (int a = 0; a < D; ++a)
+              for (int b = 0; b < D; ++b) Lw(a, b) -= vol_w * (vs[w][a] - vs[k][a]) * F * d[b];
+          }
+        });
+      }
+      if constexpr (!kStress) {
+        // "dkd": the skin's rate with the other stress rates, in the velocity pass.
+        if (skin_w) dskin_[sid[w]] = soil::skin_stress_rate(skin_[sid[w]], Lw, el_);
+        continue;
+      }
       Sym3 sigw = sym_axpy(Sym3{}, 1.0 / sw, ss);
       // Pressure increase towards the wall (Eq. 27 without the continuum's own pressure);
       // a_w: the solid's acceleration (0 for walls).
@@ -284,21 +307,11 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
         sigw = reflect(sigw, normal[w]);
       }
       if (skin_w) {
-        // The particles of its own body complete the support; moving rigidly, they add its spin.
-        sim.solid_grid.for_each_range(xs[w], [&](std::uint32_t b0, std::uint32_t e0) {
-          for (std::uint32_t k = b0; k < e0; ++k) {
-            if (k == w || body_of[k] != body_of[w]) continue;
-            const Vec<D> d = per.delta(xs[w], xs[k]);
-            const double r2 = d.squaredNorm();
-            if (r2 >= r2max) continue;
-            const double F = kernel.F(std::sqrt(r2));
-            for (int a = 0; a < D; ++a)
-              for (int b = 0; b < D; ++b) Lw(a, b) -= vol_w * (vs[w][a] - vs[k][a]) * F * d[b];
-          }
-        });
         Sym3& sk = skin_[sid[w]];
-        if (!skin_ready_) sk = sigw;  // the first evaluation: Adami's extrapolation
-        dskin_[sid[w]] = soil::skin_stress_rate(sk, Lw, el_);
+        if (!skin_ready_) sk = sigw;  // the first pass: Adami's extrapolation
+        // "symplectic": the rate of every force evaluation; "dkd": of its first pass only,
+        // its velocity passes give the others (above).
+        if (!dkd_ || !skin_ready_) dskin_[sid[w]] = soil::skin_stress_rate(sk, Lw, el_);
         sigw = sk;
       }
       stress[w] = sigw;
@@ -859,6 +872,10 @@ void SoilModule<D>::drift_first_half(double dt) {
   drift_state_half(g_.rho(), stress_, dt, true);
   rho_n_ = g_.rho();
   stress_n_ = stress_;
+  for (std::size_t k = 0; k < skin_.size(); ++k) {
+    skin_[k] = sym_axpy(skin_[k], 0.5 * dt, dskin_[k]);
+    skin_n_[k] = skin_[k];
+  }
 }
 
 // v^{n+1} = v^n + dt a', x^{n+1} = x^n + dt (v^n + v^{n+1}) / 2 (= x' + dt/2 v^{n+1}). The
@@ -872,12 +889,14 @@ void SoilModule<D>::kick_and_drift(double dt) {
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
   drift_state_half(rho_n_, stress_n_, dt, false);
+  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], 0.5 * dt, dskin_[k]);
 }
 
 template <int D>
 void SoilModule<D>::finish_step(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
   drift_state_half(rho_n_, stress_n_, dt, true);
+  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], 0.5 * dt, dskin_[k]);
 }
 
 // rho = rho0 + dt/2 Drho, sigma = sigma0 + dt/2 Dsigma returned to the cone, with the rates of

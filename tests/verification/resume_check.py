@@ -48,6 +48,10 @@ CASES = {
     # Rocks with rock_stress="skin": each rock particle's skin stress (/soil_skin) must resume.
     "rock_skin": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"',
                                     'k0="jaky"/>': 'k0="jaky" rock_stress="skin"/>'}),
+    # The same with integrator="dkd": also the skin's rate of the last velocity pass.
+    "rock_skin_dkd": ("rock_drop.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"',
+                                        'k0="jaky"/>': 'k0="jaky" rock_stress="skin"/>',
+                                        'tout="0.05"/>': 'tout="0.05" integrator="dkd"/>'}),
     # A footing driven into soil with hourglass control: the velocity gradient the control reads
     # from the last evaluation (soil/grad_v) must resume too.
     "soil_hourglass": ("footing_prandtl.xml", {'dp="0.02"': 'dp="0.04"', 'tmax="2"': 'tmax="0.3"'}),
@@ -63,7 +67,7 @@ CASES = {
 }
 # Cases also resumed from their first snapshot, which precedes any step: with "dkd" the rates
 # stored there were never computed, and the step must compute them first.
-FROM_FIRST = ("dem_dkd",)
+FROM_FIRST = ("dem_dkd", "rock_skin_dkd")
 # Datasets compared in every snapshot, by case: group/field.
 FIELDS = {
     "fluid": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "id")],
@@ -78,7 +82,11 @@ FIELDS = {
     "rock_skin": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")]
-    + [f"soil_skin/{f}" for f in ("skin", "skin_n", "ready")],
+    + [f"soil_skin/{f}" for f in ("skin", "skin_n", "dskin", "ready")],
+    "rock_skin_dkd": [f"soil/{f}" for f in ("pos", "vel", "stress", "eps_p", "dstress", "id")]
+    + [f"rock/{f}" for f in ("pos", "vel", "force", "body", "id")]
+    + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "force", "torque")]
+    + [f"soil_skin/{f}" for f in ("skin", "skin_n", "dskin", "ready")],
     "dem": [f"soil/{f}" for f in ("pos", "vel", "stress", "id")]
     + [f"rock/{f}" for f in ("pos", "vel", "force", "body")]
     + [f"bodies/{f}" for f in ("x", "v", "orientation", "omega", "contact_force", "contact_pair",
