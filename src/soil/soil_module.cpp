@@ -106,18 +106,15 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
 
 template <int D>
 typename Module<D>::Fields SoilModule<D>::state() const {
+  auto flat = [](const std::vector<Sym3>& v) {
+    std::vector<double> out;
+    out.reserve(6 * v.size());
+    for (const Sym3& t : v) out.insert(out.end(), t.c.begin(), t.c.end());
+    return out;
+  };
   // With "dkd" the next step starts from the rate of the last velocity pass: it goes too.
-  std::vector<double> a, b, r;
-  a.reserve(6 * skin_.size());
-  b.reserve(6 * skin_.size());
-  r.reserve(6 * skin_.size());
-  for (std::size_t k = 0; k < skin_.size(); ++k)
-    for (int c = 0; c < 6; ++c) {
-      a.push_back(skin_[k].c[c]);
-      b.push_back(skin_n_[k].c[c]);
-      r.push_back(dskin_[k].c[c]);
-    }
-  return {{"skin", {6, a}}, {"skin_n", {6, b}}, {"dskin", {6, r}}, {"ready", {1, {skin_ready_ ? 1.0 : 0.0}}}};
+  return {{"skin", {6, flat(skin_)}}, {"skin_n", {6, flat(skin_n_)}}, {"dskin", {6, flat(dskin_)}},
+          {"ready", {1, {skin_ready_ ? 1.0 : 0.0}}}};
 }
 
 template <int D>
@@ -128,14 +125,10 @@ void SoilModule<D>::restore_state(Simulation<D>&, const typename Module<D>::Fiel
       throw InputError(std::string("snapshot: soil skin state '") + key + "' missing or malformed");
     return it->second.second;
   };
-  const auto &a = need("skin", 6, skin_.size()), &b = need("skin_n", 6, skin_.size()),
-             &r = need("dskin", 6, skin_.size());
-  for (std::size_t k = 0; k < skin_.size(); ++k)
-    for (int c = 0; c < 6; ++c) {
-      skin_[k].c[c] = a[6 * k + c];
-      skin_n_[k].c[c] = b[6 * k + c];
-      dskin_[k].c[c] = r[6 * k + c];
-    }
+  for (auto [key, to] : {std::pair{"skin", &skin_}, std::pair{"skin_n", &skin_n_}, std::pair{"dskin", &dskin_}}) {
+    const std::vector<double>& v = need(key, 6, to->size());
+    for (std::size_t k = 0; k < to->size(); ++k) std::copy(&v[6 * k], &v[6 * k] + 6, (*to)[k].c.begin());
+  }
   skin_ready_ = need("ready", 1, 1)[0] != 0;
 }
 

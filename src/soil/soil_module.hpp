@@ -48,7 +48,8 @@ class SoilModule final : public Module<D> {
   void velocity_rates(Simulation<D>& sim) override;
   void finish_step(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
-  // rock_stress="skin": the rock particles' skin stress (and its value at t^n), by solid id.
+  // rock_stress="skin": the rock particles' skin stress, its value at t^n and its rate, by
+  // solid id.
   std::string state_name() const override { return p_.rock_skin ? "soil_skin" : ""; }
   typename Module<D>::Fields state() const override;
   void restore_state(Simulation<D>& sim, const typename Module<D>::Fields& f) override;
@@ -208,7 +209,7 @@ class SoilModule final : public Module<D> {
   soil::ElasticModuli el_;
   // The skin of the rock particles (rock_stress="skin", soil/rock_skin.hpp), indexed by solid id
   // (the solids are re-sorted): its stress, that at t^n, and its rate; skin_ready_ once the
-  // first force evaluation has set it from Adami's extrapolation.
+  // first pass (prepare) has set it from Adami's extrapolation.
   std::vector<Sym3> skin_, skin_n_, dskin_;
   bool skin_ready_ = false;
   double cp_ = 0;        // P-wave speed (the largest of the materials')

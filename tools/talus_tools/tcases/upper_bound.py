@@ -219,7 +219,7 @@ def main():
         for s in SCHEMES:
             xml = scheme_xml(s, args.dp)
             if args.rock_stress != "adami" and s in ("R", "H"):
-                xml = xml.replace('<soil name="clay" ', '<soil name="clay" rock_stress="%s" ' % args.rock_stress, 1)
+                xml = set_attr(xml, "soil", "rock_stress", args.rock_stress)  # the clay, R's one soil
             open(os.path.join(args.outdir, s + ".xml"), "w").write(xml)
             for f in (float(v) for v in args.srf.split(",") if v):
                 open(os.path.join(args.outdir, "%s_srf_%.4f.xml" % (s, f)), "w").write(srf_xml(xml, f))
