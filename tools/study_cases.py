@@ -5,7 +5,7 @@ files that `talus sweep` runs. docs/study.md draws the geometry and gives the re
 
   tools/study_cases.py OUTDIR [--dp 0.05] [--tmax 5] [--height 12] [--quick]
                               [--angles 25,27.5,...] [--schemes N,S,H] [--seeds 1,2,3 | --ensemble]
-                              [--integrator dkd] [--cfl 0.4]
+                              [--integrator dkd] [--cfl 0.4] [--rock-stress skin|adami]
 
 The case (SI units, 2D plane strain, y up):
   - soil (Table 7 of the seed): rho 1800, E 15 MPa, nu 0.25, c 11 kPa, phi 19.8 deg, psi 0, in
@@ -16,6 +16,10 @@ The case (SI units, 2D plane strain, y up):
   - a slope of height H and angle theta: the crest runs CREST m back from its edge to a roller
     (free-slip) wall at x = 0, the toe is at x = CREST + H / tan(theta), and a rigid no-slip base
     at toe level extends RUNOUT m in front of it;
+  - the soil-rock coupling (ROCK_STRESS): rock_stress="skin" on <soil> in the cases with
+    rocks, the coupling that bonded rocks pass the upper-bound check with (docs/validation.md,
+    "The upper-bound check"; Adami's ghost particles, rock_stress="adami", let 38 bonded rocks
+    lower a slope's factor of safety). --rock-stress adami writes the other;
   - rocks: none (N), 0.2 m squares (S) or 0.4 m squares (H), rho 1800, E 50 GPa, nu 0.25,
     kinetic friction 0.65, restitution 0.5, on a regular square grid inside the slope body at
     a clearance of one rock size from the surface, the back wall and the base. The grid pitch
@@ -37,8 +41,10 @@ The case (SI units, 2D plane strain, y up):
     angle and dp at random to a mean and a spread (study_ensemble.csv).
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
 Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
-across (docs/validation.md, "How small a rock the coupling resolves": a disc's drag is within
-5 % of the finest from 4 across, and 25-32 % low at 2 across). A dp that makes a scheme's rocks
+across (docs/validation.md, "How small a rock the coupling resolves": with rock_stress="adami"
+a disc's drag is within 5 % of the finest from 4 across, and 25-32 % low at 2 across; with the
+skin it is 6.7 % above 8 across at 4 across, and at 8 across 0.3 % above the rough cylinder's
+limit, so the 0.2 m rocks at dp 0.05 m hold the soil a little too well). A dp that makes a scheme's rocks
 smaller is refused, so the 0.2 m rocks need dp <= 0.05 m; --quick (a check of the pipeline, not
 of the figures) and --allow-small-rocks lift the refusal.
 Writes OUTDIR/<scheme><angle>.xml (e.g. S45.xml, N27.5.xml) and OUTDIR/study_cases.csv (case,
@@ -54,6 +60,7 @@ import sys
 SOIL = ('<soil name="soil" rho="1800" E="15e6" nu="0.25" c="11e3" phi="19.8" psi="0" '
         'cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>')
 ROCK = '<rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" friction="0.65"/>'
+ROCK_STRESS = "skin"
 SCHEMES = {"N": 0.0, "S": 0.2, "H": 0.4}
 ANGLES = [25 + 2.5 * k for k in range(9)]
 RATIO = 0.156
@@ -172,10 +179,12 @@ def fmt(v):
     return ("%.6f" % v).rstrip("0").rstrip(".")
 
 
-def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl=CFL, seed=None):
+def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl=CFL, seed=None,
+             rock_stress=ROCK_STRESS):
     """(name, XML text, rocks, blending ratio, grid pitch) of one case: rocks on the grid, or
     with seed an int, by random sequential addition (rock_random; the name gets _r<seed>, the
-    pitch is 0)."""
+    pitch is 0). rock_stress: the soil's rock coupling, written where there are rocks (a case
+    without rocks is the same either way)."""
     poly = slope_polygon(H, theta)
     x_toe = poly[1][0]
     base_end = x_toe + RUNOUT
@@ -200,7 +209,7 @@ def case_xml(scheme, theta, H, dp, tmax, tout, every, integrator=INTEGRATOR, cfl
         '<talus version="1" name="%s" dim="2">' % name,
         '  <constants dp="%s" hdp="1.5" kernel="wendland" cfl="%s" gravity="0 -9.81"/>' % (fmt(dp), fmt(cfl)),
         "  <materials>",
-        "    " + SOIL,
+        "    " + (SOIL.replace("/>", ' rock_stress="%s"/>' % rock_stress) if rocks and rock_stress != "adami" else SOIL),
         '    <wall name="base" slip="noslip"/>',
         '    <wall name="roller" slip="freeslip"/>',
     ]
@@ -245,6 +254,8 @@ def main():
     ap.add_argument("--schemes", default="N,S,H")
     ap.add_argument("--integrator", default=INTEGRATOR, choices=["dkd", "symplectic"])
     ap.add_argument("--cfl", type=float, default=CFL)
+    ap.add_argument("--rock-stress", default=ROCK_STRESS, choices=["skin", "adami"],
+                    help="the soil-rock coupling of the cases with rocks (<soil rock_stress>)")
     ap.add_argument("--seeds", default="",
                     help="comma-separated ints: the S and H cases once per seed with rocks placed at random "
                          "(NAME_rSEED.xml) instead of on the grid; the N cases once")
@@ -295,7 +306,8 @@ def main():
             for seed in seeds_at(t) if SCHEMES[s] else [None]:
                 try:
                     name, xml, n, ratio, pitch = case_xml(s, t, args.height, args.dp, args.tmax, args.tout,
-                                                          args.every, args.integrator, args.cfl, seed)
+                                                          args.every, args.integrator, args.cfl, seed,
+                                                          args.rock_stress)
                 except ValueError as e:
                     sys.exit("study_cases.py: error: %s" % e)
                 with open(os.path.join(args.outdir, name + ".xml"), "w") as f:

@@ -5,7 +5,7 @@
 <talus version="1" name="slope45_earth_rock" dim="2">
   <constants dp="0.1" hdp="1.5" kernel="wendland" cfl="0.4" gravity="0 -9.81"/>
   <materials>
-    <soil name="soil" rho="1800" E="15e6" nu="0.25" c="11e3" phi="19.8" psi="0" cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky"/>
+    <soil name="soil" rho="1800" E="15e6" nu="0.25" c="11e3" phi="19.8" psi="0" cone="plane-strain-flow" plasticity="bui-rate" visco="0.1" hourglass="0.05" k0="jaky" rock_stress="skin"/>
     <wall name="base" slip="noslip"/>
     <wall name="roller" slip="freeslip"/>
     <rock name="rock" rho="1800" E="50e9" nu="0.25" restitution="0.5" friction="0.65"/>
