@@ -10,18 +10,23 @@ SWEEP_OUT/NAME/sweep.done exists; the others are listed and left out. For each f
 it reads the snapshot whose time is nearest --time (and says which time it used) and writes
 one row of FILE (default SWEEP_OUT/study_measures.csv):
 
-  case, scheme, angle_deg, dp, seed, placement, time_s          seed: empty on the grid;
-                                                               placement: grid or random
+  case, scheme, angle_deg, dp, seed, placement, rock_stress,   seed: empty on the grid;
+  time_s                                                       placement: grid or random;
+                                                               rock_stress: the coupling (<soil
+                                                               rock_stress>), none without rocks
   P1w_ux, P1w_uy, P1w_R, P1w_n, P2w_ux, P2w_uy, P2w_R, P2w_n   window probes (m; particles)
   runout_m, front_advance_m                                    toe run-out, its advance since t = 0
   displaced_area_m2, slip_depth_m                              area slid, slip depth below P1
   P1_R, P2_R                                                   the material probes (probes.csv)
                                                                at the sample nearest time_s
+  particles, steps, threads, wall_s                            the run's cost (run.json; a run
+                                                               resumed in segments sums them)
 
 and one row per ensemble, the runs of one scheme, angle, dp and placement (the seeds of
-tools/study_cases.py --seeds; a grid run is an ensemble of one), to FILE's study_ensemble.csv:
+tools/study_cases.py --seeds; a grid run is an ensemble of one) and coupling, to FILE's
+study_ensemble.csv:
 
-  scheme, angle_deg, dp, placement, n, members, then per measure of ENSEMBLE_MEASURES its
+  scheme, angle_deg, dp, placement, rock_stress, n, members, then per measure of ENSEMBLE_MEASURES its
   _mean, _sd (sample standard deviation, 0 for one run), _min and _max (talus_tools.ensemble)
 
 The geometry (P1, P2, toe, H, dp) is read from each case file. Prints the tables. Errors print
@@ -36,12 +41,15 @@ import numpy as np
 
 from talus_tools import ReadError, ensemble
 from talus_tools import probes as probes_csv
+from talus_tools import run_summary
 from talus_tools import slope_measures as sm
 from talus_tools import study_list
 
-HEADER = ["case", "scheme", "angle_deg", "dp", "seed", "placement", "time_s"] + list(sm.COLUMNS) + ["P1_R", "P2_R"]
+COST = ["particles", "steps", "threads", "wall_s"]
+HEADER = ["case", "scheme", "angle_deg", "dp", "seed", "placement", "rock_stress", "time_s"] + list(sm.COLUMNS) + \
+         ["P1_R", "P2_R"] + COST
 # The measures an ensemble reduces to a mean and a spread.
-ENSEMBLE_KEYS = ("scheme", "angle_deg", "dp", "placement")
+ENSEMBLE_KEYS = ("scheme", "angle_deg", "dp", "placement", "rock_stress")
 ENSEMBLE_MEASURES = ("P1w_R", "P2w_R", "runout_m", "front_advance_m", "displaced_area_m2", "slip_depth_m",
                      "P1_R", "P2_R")
 
@@ -64,6 +72,15 @@ def material_probes(run_dir, t):
     k = int(np.argmin(np.abs(cols["time"] - t)))
     return (float(probes_csv.column(cols, "P1.R", path)[k]), float(probes_csv.column(cols, "P2.R", path)[k]),
             float(cols["time"][k]))
+
+
+def run_cost(run_dir):
+    """[particles, steps, threads, wall_s] of run_dir/run.json as strings ("" where absent)."""
+    try:
+        s = run_summary.read(run_dir)
+        return [str(s["particles"]["total"]), str(s["steps"]), str(s["threads"]), "%.1f" % s["wall_s"]]
+    except (ReadError, KeyError, TypeError):
+        return ["", "", "", ""]
 
 
 def main():
@@ -93,6 +110,8 @@ def main():
             geo = sm.geometry_from_xml(os.path.join(args.cases, c + ".xml"))
             v = sm.read_run(run_dir, geo, args.time)
             p1r, p2r, tp = material_probes(run_dir, v["time_s"])
+            coupling = sm.rock_coupling_from_xml(os.path.join(args.cases, c + ".xml"))
+            cost = run_cost(run_dir)
         except ReadError as e:
             fail(str(e))
         if abs(tp - v["time_s"]) > 0.02:
@@ -100,8 +119,8 @@ def main():
                   f"the snapshot at {v['time_s']:g} s", file=sys.stderr)
         print(f"{c}: t = {v['time_s']:g} s ({os.path.basename(v['snapshot'])}, nearest to --time {args.time:g})")
         seed = m.get("seed") or ""
-        vals = [c, m["scheme"], m["angle_deg"], fmt(geo.dp), seed, ensemble.placement(seed), fmt(v["time_s"])] + \
-               [fmt(v[k]) for k in sm.COLUMNS] + [fmt(p1r), fmt(p2r)]
+        vals = [c, m["scheme"], m["angle_deg"], fmt(geo.dp), seed, ensemble.placement(seed), coupling,
+                fmt(v["time_s"])] + [fmt(v[k]) for k in sm.COLUMNS] + [fmt(p1r), fmt(p2r)] + cost
         rows.append(vals)
         table.append((c, v, p1r, p2r))
     if not rows:

@@ -204,6 +204,21 @@ def geometry_from_xml(path):
     return Geometry(p1, p2, x_toe, H, dp)
 
 
+def rock_coupling_from_xml(path):
+    """The soil-rock coupling of a study case file: "none" without a <rock> material, else its
+    soil's rock_stress ("adami" when the attribute is absent, the solver's default)."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise ReadError(f"{path}: cannot read the case ({e})") from None
+    if root.find(".//materials/rock") is None:
+        return "none"
+    stresses = {m.get("rock_stress", "adami") for m in root.iter("soil")}
+    if len(stresses) != 1:
+        raise ReadError(f"{path}: its soils disagree on rock_stress ({', '.join(sorted(stresses))})")
+    return stresses.pop()
+
+
 # ---- one run ----
 
 def nearest_snapshot(run_dir, time):
