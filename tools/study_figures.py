@@ -12,8 +12,12 @@ writes to D (default SWEEP_OUT):
                      segments when resumed) and particle-steps per second (empty while
                      the case has not ended);
   fig7_p1_time.png   displacement against time at P1 for 25 and 45 deg, the three schemes (the
-                     paper's Fig. 7): R solid, the horizontal ux dashed;
-  fig8_r_angle.png   R at P1 and at P2 against the slope angle, the three schemes (Fig. 8);
+                     paper's Fig. 7): R solid, the horizontal ux dashed, for the grid layout;
+                     where random placements of a scheme ran (cases with a seed), the band
+                     from their least to their largest R at each time, and their mean dotted;
+  fig8_r_angle.png   R at P1 and at P2 against the slope angle, the three schemes (Fig. 8): the
+                     grid layout as points, and where random placements ran, their mean with
+                     error bars from the least to the largest;
   fig6_velocity.png  |v| of the 45 deg slope at three times, no rocks and huge rocks (Fig. 6);
   geometry.png       the drawing of the 45 deg case with small rocks: slope, walls, rocks, probes.
 Prints the table. Missing cases are listed and left out of the figures. Errors print one line
@@ -113,20 +117,37 @@ def main():
     if missing:
         print("missing cases: " + ", ".join(missing))
 
+    # The random placements of each scheme and angle (cases with a seed), for the bands.
+    seeds = {}
+    for m in meta:
+        if m.get("seed") and m["case"] in table:
+            seeds.setdefault((m["scheme"], float(m["angle_deg"])), []).append(m["case"])
+    grid = {c: v for c, v in table.items() if not any(c in cs for cs in seeds.values())}
+
     # Fig. 7: P1 against time, 25 and 45 deg.
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     for ax, angle in zip(axes, (25.0, 45.0)):
-        for c, (s, a, _) in table.items():
+        for c, (s, a, _) in grid.items():
             if abs(a - angle) > 1e-9:
                 continue
             p = probes[c]
             ax.plot(p["time"], p["P1.R"], "-", c=COLOUR[s], label=f"{SCHEME_NAME[s]}: R")
             ax.plot(p["time"], np.abs(p["P1.ux"]), "--", c=COLOUR[s], lw=0.9, label=f"{SCHEME_NAME[s]}: |ux|")
+        for (s, a), cs in seeds.items():
+            if abs(a - angle) > 1e-9:
+                continue
+            n = min(len(probes[c]["time"]) for c in cs)
+            t = probes[cs[0]]["time"][:n]
+            r = np.array([probes[c]["P1.R"][:n] for c in cs])
+            ax.fill_between(t, r.min(0), r.max(0), color=COLOUR[s], alpha=0.2, lw=0,
+                            label=f"{SCHEME_NAME[s]}: {len(cs)} random placements")
+            ax.plot(t, r.mean(0), ":", c=COLOUR[s], lw=1.2)
         ax.set_title(f"P1 (slope top), {angle:g} deg")
         ax.set_xlabel("t (s)")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("displacement (m)")
-    axes[1].legend(fontsize=7)
+    if axes[1].get_legend_handles_labels()[0]:
+        axes[1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig7_p1_time.png"), dpi=110)
     plt.close(fig)
@@ -135,9 +156,17 @@ def main():
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, q, idx in ((axes[0], "P1 (slope top)", 2), (axes[1], "P2 (slope toe)", 5)):
         for s in ("N", "S", "H"):
-            pts = sorted((a, v[idx]) for c, (ss, a, v) in table.items() if ss == s)
+            pts = sorted((a, v[idx]) for c, (ss, a, v) in grid.items() if ss == s)
             if pts:
                 ax.plot([x for x, _ in pts], [y for _, y in pts], "o-", c=COLOUR[s], label=SCHEME_NAME[s])
+            ens = sorted((a, [table[c][2][idx] for c in cs]) for (ss, a), cs in seeds.items() if ss == s)
+            if ens:
+                xs = np.array([a for a, _ in ens]) + 0.3  # beside the grid's point
+                mean = np.array([np.mean(v) for _, v in ens])
+                lo = mean - np.array([np.min(v) for _, v in ens])
+                hi = np.array([np.max(v) for _, v in ens]) - mean
+                ax.errorbar(xs, mean, yerr=[lo, hi], fmt="s", ms=4, mfc="none", c=COLOUR[s], capsize=3,
+                            label=f"{SCHEME_NAME[s]}: random placements, mean and range")
         ax.set_title(f"R at {q}, t = {t_end:g} s")
         ax.set_xlabel("slope angle (deg)")
         ax.set_ylabel("R (m)")
