@@ -197,6 +197,18 @@ def slope_measures_checks(check, work):
               and g.p2[1] == 0.25 and g.p1 == (study_cases.CREST - 0.5, 11.5) and g.H == 12.0 and g.dp == dp_case,
               "slope_measures: geometry of %s: P1 %s, P2 %s, toe %.6f, H %g, dp %g" % (name, g.p1, g.p2, g.x_toe, g.H, g.dp))
 
+    # The coupling of the study's cases: the skin where there are rocks (study_cases.py's
+    # default), Adami's when asked for (no attribute: the solver's default), none without rocks.
+    got = []
+    for scheme, rs in (("H", "skin"), ("H", "adami"), ("N", "skin")):
+        name, xml = study_cases.case_xml(scheme, 45.0, 12.0, 0.1, 5.0, 0.25, 0.01, rock_stress=rs)[:2]
+        path = os.path.join(work, "coupling_%s_%s.xml" % (scheme, rs))
+        open(path, "w").write(xml)
+        got.append((slope_measures.rock_coupling_from_xml(path), 'rock_stress="' in xml))
+    check(got == [("skin", True), ("adami", False), ("none", False)],
+          "slope_measures: coupling of H (skin), H (adami), N: %s, against (skin, attribute), (adami, none), "
+          "(none, none)" % got)
+
 
 def ensemble_checks(check):
     """talus_tools.ensemble on made-up rows with known statistics."""
