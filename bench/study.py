@@ -4,20 +4,22 @@ tools/study_cases.py at dp 0.05 m to t = 5 s, run by `talus sweep` (resumable: s
 after an interruption and it goes on), then tools/study_figures.py. Records the wall time of
 every case (sweep.csv) and of the whole study.
 
-  bench/study.py [--out out/study] [--workers 1] [--threads 2] [--dp 0.05] [--ensemble] [--slurm]
+  bench/study.py [--out out/study] [--workers 1] [--threads 2] [--dp 0.05] [--ensemble | --fine] [--slurm]
 
---dp sets the resolution (0.1 and 0.05 m: the study's two; 0.025 m: the finest, where the
-0.2 m rocks are 8 particles across). --ensemble adds the random placements (tools/study_cases.py
+One flag per resolution: --dp 0.1 (the 0.2 m rocks are refused there, 2 particles across: add
+--schemes N,H), --dp 0.05 (the default: the whole study), and --fine, the finest: dp 0.025 m
+at 45 deg only, N45 and S45 and H45 at three random placements each (seeds 1-3; the 0.2 m
+rocks 8 particles across, the 0.4 m rocks 16), 7 cases. --ensemble adds the random placements (tools/study_cases.py
 --ensemble: 5 seeds per rock scheme at 37.5-45 deg, 3 at 25-35 deg; 97 cases in all), and the
 figures are followed by tools/study_measures.py, whose study_ensemble.csv gives each scheme,
 angle and dp as mean and spread over its seeds.
 
 With --slurm the sweep is submitted as a job array instead (talus sweep --slurm --submit);
 run bench/study.py again without --slurm once the jobs are done to draw the figures (the sweep
-then finds every case finished). Measured on the 2-core development machine at --dp 0.1
---workers 2 --threads 1: 2 h 0 min for the 27 cases (324-460 s per case on its own core;
-docs/study.md). At the default dp 0.05 (4x the particles, 2x the steps) expect about 8x that,
-some 16 hours; not run yet.
+then finds every case finished). Wall times per case on one thread of the 2-core development
+machine, beside another campaign (docs/study.md, "Cost"): dp 0.1, 184-360 s; dp 0.05,
+650-3,250 s. The whole study at dp 0.05 is about 16 core-hours; --fine about 16x a dp 0.05
+case each (4x the particles, 2x the steps), some 4 core-hours per case; not run yet.
 """
 import argparse
 import os
@@ -35,13 +37,21 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--dp", type=float, default=0.05)
     ap.add_argument("--ensemble", action="store_true", help="the random placements too (5 or 3 seeds per case)")
+    ap.add_argument("--fine", action="store_true",
+                    help="dp 0.025 m, 45 deg: N45, and S45 and H45 at seeds 1-3 (7 cases)")
+    ap.add_argument("--schemes", default="N,S,H", help="passed to tools/study_cases.py")
     ap.add_argument("--slurm", action="store_true")
     ap.add_argument("--allow-small-rocks", action="store_true",
                     help="passed to tools/study_cases.py (a dp above 0.05 m with the 0.2 m rocks)")
     args = ap.parse_args()
     talus = os.path.join(ROOT, "build", "release", "talus")
     cases = os.path.join(args.out, "cases")
-    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--dp", str(args.dp)]
+    if args.fine and args.ensemble:
+        sys.exit("study.py: error: --fine chooses its placements itself; give it or --ensemble, not both")
+    gen = ["--dp", str(args.dp), "--schemes", args.schemes]
+    if args.fine:
+        gen = ["--dp", "0.025", "--angles", "45", "--seeds", "1,2,3", "--schemes", args.schemes]
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases] + gen
                    + (["--allow-small-rocks"] if args.allow_small_rocks else [])
                    + (["--ensemble"] if args.ensemble else []),
                    check=True)
