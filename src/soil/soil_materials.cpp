@@ -196,7 +196,8 @@ void SoilModule<D>::log_material(std::ostream& os, const Material& m) const {
      << "\n"
      << "  rock stress = "
      << (p.rock_skin ? "skin (each rock particle: the body's velocity and its own elastic stress)"
-                     : "adami (extrapolated stress, mirrored velocity)")
+                     : "adami (extrapolated stress, mirrored velocity; it does not bond rocks that move with "
+                       "the soil, docs/validation.md \"The upper-bound check\": skin does)")
      << "\n"
      << "  stress diffusion zeta = " << p.stress_diffusion
      << (p.stress_diffusion > 0 ? " (lithostatic part removed, K0 = " + std::to_string(p.k0) + ")" : " (off)")
