@@ -122,7 +122,8 @@ def main():
     for m in meta:
         if m.get("seed") and m["case"] in table:
             seeds.setdefault((m["scheme"], float(m["angle_deg"])), []).append(m["case"])
-    grid = {c: v for c, v in table.items() if not any(c in cs for cs in seeds.values())}
+    seeded = {c for cs in seeds.values() for c in cs}
+    grid = {c: v for c, v in table.items() if c not in seeded}
 
     # Fig. 7: P1 against time, 25 and 45 deg.
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)

@@ -220,11 +220,14 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
     Eigen::Matrix<double, D, D> sdd = Eigen::Matrix<double, D, D>::Zero();
     std::array<Vec<D>, 6> ssd;
     ssd.fill(Vec<D>::Zero());
-    // The skin (soil/rock_skin.hpp): the rock particle's velocity gradient over the soil.
+    // The skin (soil/rock_skin.hpp): the rock particle's velocity gradient over the soil, in
+    // the pass whose rate the skin integrates ("symplectic": every force evaluation; "dkd":
+    // the velocity passes, and the first pass, which starts the skin).
     const bool skin_w = skin && body_of[w] >= 0;
+    const bool skin_rate_w = skin_w && (!kStress || !dkd_ || !skin_ready_);
     Eigen::Matrix3d Lw = Eigen::Matrix3d::Zero();
     for_each_in_support<D>(grid_.grid(), kernel, per, xs[w], x, [&](std::uint32_t f, double W, const Vec<D>& dx) {
-      if (skin_w) {
+      if (skin_rate_w) {
         const double F = kernel.F(dx.norm());  // grad_w W_wf = F dx, dx = x_w - x_f
         for (int a = 0; a < D; ++a)
           for (int b = 0; b < D; ++b) Lw(a, b) -= vol[f] * (vs[w][a] - v[f][a]) * F * dx[b];
@@ -255,7 +258,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       vext[w] = skin_w     ? vs[w]
                 : noslip_w ? noslip_wall_velocity<D>(vs[w], vs_avg)
                            : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
-      if (skin_w) {
+      if (skin_rate_w) {
         // The particles of its own body complete the support; moving rigidly, they add its spin.
         sim.solid_grid.for_each_range(xs[w], [&](std::uint32_t b0, std::uint32_t e0) {
           for (std::uint32_t k = b0; k < e0; ++k) {
@@ -271,7 +274,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       }
       if constexpr (!kStress) {
         // "dkd": the skin's rate with the other stress rates, in the velocity pass.
-        if (skin_w) dskin_[sid[w]] = soil::skin_stress_rate(skin_[sid[w]], Lw, el_);
+        if (skin_rate_w) dskin_[sid[w]] = soil::skin_stress_rate(skin_[sid[w]], Lw, el_);
         continue;
       }
       Sym3 sigw = sym_axpy(Sym3{}, 1.0 / sw, ss);
@@ -302,9 +305,7 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
       if (skin_w) {
         Sym3& sk = skin_[sid[w]];
         if (!skin_ready_) sk = sigw;  // the first pass: Adami's extrapolation
-        // "symplectic": the rate of every force evaluation; "dkd": of its first pass only,
-        // its velocity passes give the others (above).
-        if (!dkd_ || !skin_ready_) dskin_[sid[w]] = soil::skin_stress_rate(sk, Lw, el_);
+        if (skin_rate_w) dskin_[sid[w]] = soil::skin_stress_rate(sk, Lw, el_);
         sigw = sk;
       }
       stress[w] = sigw;
@@ -826,10 +827,8 @@ void SoilModule<D>::predict(Simulation<D>& sim, double dt) {
     mat_of(i).model->admissible(i, stress_[i], eps_p_[i]);
   }
   // The rock particles' skin (rock_stress="skin"), as the soil's stress: to t^n + dt/2.
-  for (std::size_t k = 0; k < skin_.size(); ++k) {
-    skin_n_[k] = skin_[k];
-    skin_[k] = sym_axpy(skin_[k], 0.5 * dt, dskin_[k]);
-  }
+  skin_n_ = skin_;
+  advance_skin(skin_n_, 0.5 * dt);
 }
 
 template <int D>
@@ -848,7 +847,7 @@ void SoilModule<D>::correct(Simulation<D>& sim, double dt) {
     eps_p_[i] += mat_of(i).model->admissible(i, stress_[i], eps_p_[i]) + lambda_dot_[i] * dt * flow_norm[lmat_[i]];
   }
   // The skin, with the rate at the half step.
-  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], dt, dskin_[k]);
+  advance_skin(skin_n_, dt);
 }
 
 // "dkd" (core/simulation.cpp): x' = x^n + dt/2 v^n, sigma' and rho' with the rates of the
@@ -865,10 +864,8 @@ void SoilModule<D>::drift_first_half(double dt) {
   drift_state_half(g_.rho(), stress_, dt, true);
   rho_n_ = g_.rho();
   stress_n_ = stress_;
-  for (std::size_t k = 0; k < skin_.size(); ++k) {
-    skin_[k] = sym_axpy(skin_[k], 0.5 * dt, dskin_[k]);
-    skin_n_[k] = skin_[k];
-  }
+  advance_skin(skin_, 0.5 * dt);
+  skin_n_ = skin_;
 }
 
 // v^{n+1} = v^n + dt a', x^{n+1} = x^n + dt (v^n + v^{n+1}) / 2 (= x' + dt/2 v^{n+1}). The
@@ -882,14 +879,14 @@ void SoilModule<D>::kick_and_drift(double dt) {
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
   drift_state_half(rho_n_, stress_n_, dt, false);
-  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], 0.5 * dt, dskin_[k]);
+  advance_skin(skin_n_, 0.5 * dt);
 }
 
 template <int D>
 void SoilModule<D>::finish_step(Simulation<D>& sim, double dt) {
   select_strength(sim.time);
   drift_state_half(rho_n_, stress_n_, dt, true);
-  for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(skin_n_[k], 0.5 * dt, dskin_[k]);
+  advance_skin(skin_n_, 0.5 * dt);
 }
 
 // rho = rho0 + dt/2 Drho, sigma = sigma0 + dt/2 Dsigma returned to the cone, with the rates of

@@ -212,6 +212,10 @@ class SoilModule final : public Module<D> {
   // first pass (prepare) has set it from Adami's extrapolation.
   std::vector<Sym3> skin_, skin_n_, dskin_;
   bool skin_ready_ = false;
+  // skin = from + h dskin, the skin's explicit update (from may be skin_ itself).
+  void advance_skin(const std::vector<Sym3>& from, double h) {
+    for (std::size_t k = 0; k < skin_.size(); ++k) skin_[k] = sym_axpy(from[k], h, dskin_[k]);
+  }
   double cp_ = 0;        // P-wave speed (the largest of the materials')
   double art_n_ = 0;     // artificial stress exponent used
   double w_dp_ = 0;      // W(dp), for f_ij = (W_ij / W(dp))^n
