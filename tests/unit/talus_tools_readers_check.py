@@ -13,6 +13,8 @@
                two rocks): window means and counts, run-out, displaced area, slip depth; rocks
                left out, windows on the initial positions; the geometry of the study's cases and
                their list (study_cases.csv) read back
+  convergence  the observed order and error estimate of made-up series with known limits, the rock
+               effect's verdict, and tools/study_convergence.py's tables and its one-line error
   errors       a missing folder, a malformed run.json, a CSV that is not a probe file, or a missing
                or malformed study_cases.csv raise ReadError with one line naming the file
 
@@ -228,6 +230,61 @@ def ensemble_checks(check):
           "ensemble: the table's columns")
 
 
+def convergence_checks(check, work):
+    """talus_tools.convergence and tools/study_convergence.py on made-up series with known limits."""
+    from talus_tools import convergence as cv
+    one = {0.1: 1.1, 0.05: 1.05, 0.025: 1.025}           # 1 + h: order 1, error 0.025
+    two = {0.1: 1.01, 0.05: 1.0025, 0.025: 1.000625}     # 1 + h^2: order 2, error 0.000625
+    e1, e2 = cv.estimate(one), cv.estimate(two)
+    check(abs(e1[2] - 0.025) < 1e-12 and e1[3] == "Richardson, p = 1.00",
+          "convergence: 1 + h has order 1 and error 0.025: %s" % (e1,))
+    check(abs(e2[2] - 0.000625) < 1e-12 and e2[3] == "Richardson, p = 2.00",
+          "convergence: 1 + h^2 has order 2 and error 0.000625: %s" % (e2,))
+    e3 = cv.estimate({0.1: 1.0, 0.05: 1.2, 0.025: 1.1})
+    check(abs(e3[2] - 0.1) < 1e-12 and e3[3] == "last change", "convergence: not monotone: the last change: %s" % (e3,))
+    check(cv.estimate({0.05: 2.0})[2] is None, "convergence: one resolution has no error estimate")
+    try:
+        cv.estimate({0.1: 1.0, 0.025: 1.0})
+        check(False, "convergence: resolutions that do not halve: no error")
+    except ValueError:
+        check(True, "convergence: resolutions that do not halve are refused")
+    # N45 at three dp; H45_r1 the same rocks at three (effect -1.2, -0.6, -0.4: order 1.585,
+    # error 0.2 / (3 - 1) = 0.1); H45_r2 at the finest only (-0.5); H45 on the grid at two.
+    rows = []
+    for dp, n, r1 in ((0.1, 3.0, 1.8), (0.05, 3.0, 2.4), (0.025, 3.0, 2.6)):
+        rows.append(dict(scheme="N", angle_deg="45", dp=dp, seed="", rock_stress="none", P1w_R=n))
+        rows.append(dict(scheme="H", angle_deg="45", dp=dp, seed="1", rock_stress="skin", P1w_R=r1))
+    rows.append(dict(scheme="H", angle_deg="45.0", dp=0.025, seed="2", rock_stress="skin", P1w_R=2.5))
+    for dp, g in ((0.1, 1.0), (0.05, 2.9)):
+        rows.append(dict(scheme="H", angle_deg="45", dp=dp, seed="", rock_stress="skin", P1w_R=g))
+    v = {g["dp"]: g for g in cv.verdicts(rows, "P1w_R")}
+    f = v[0.025]
+    check(f["n"] == 2 and abs(f["effect"] + 0.45) < 1e-12 and abs(f["spread"] - 0.1 / 2 ** 0.5) < 1e-12
+          and abs(f["error"] - 0.1) < 1e-12 and f["verdict"] == "resolved",
+          "convergence: at dp 0.025 two placements, -0.45 +- 0.071, error 0.1 (r1 only): resolved: %s" % f)
+    m = v[0.05]
+    check(m["n"] == 2 and abs(m["error"] - 0.6) < 1e-12 and m["verdict"] == "not resolved",
+          "convergence: at dp 0.05 the error is r1's last change, 0.6, not the grid's: %s" % m)
+    check(v[0.1]["verdict"] == "unknown", "convergence: the coarsest dp has no error estimate")
+    csv_path = os.path.join(work, "conv.csv")
+    with open(csv_path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=["scheme", "angle_deg", "dp", "seed", "rock_stress", "P1w_R"])
+        w.writeheader()
+        w.writerows(rows)
+    tool = os.path.join(os.path.dirname(XML_CASES), "tools", "study_convergence.py")
+    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(XML_CASES), "tools"))
+    out = subprocess.run([sys.executable, tool, csv_path, "--measures", "P1w_R"], capture_output=True, text=True,
+                         env=env)
+    check(out.returncode == 0 and "| H45_r1 (skin) | 1.800 | 2.400 | 2.600 | 0.100 (4 %) | Richardson, p = 1.58 |"
+          in out.stdout and "| H | 45 | skin | 0.025 | 2 | -0.450 | 0.071 | 0.100 | resolved |" in out.stdout,
+          "study_convergence.py: the tables of the made-up rows")
+    bad = os.path.join(work, "conv_bad.csv")
+    open(bad, "w").write("scheme,angle_deg,dp,P1w_R\nN,45,0.1,x\n")
+    out = subprocess.run([sys.executable, tool, bad, "--measures", "P1w_R"], capture_output=True, text=True, env=env)
+    check(out.returncode == 1 and out.stderr.strip().count("\n") == 0 and "conv_bad.csv: line 2: P1w_R" in out.stderr,
+          "study_convergence.py: a bad number is one line naming file, line and column: %s" % out.stderr.strip())
+
+
 def upper_bound_checks(check, talus, work):
     """The upper-bound check's schemes: each case generates, and each control is what it says
     (S: the squares filled with a second, strong soil; H: every rock held by a motion)."""
@@ -342,6 +399,7 @@ def main():
                 check(name in str(e) and "\n" not in str(e), "%s: %s" % (what, e))
         upper_bound_checks(check, talus, work)
         ensemble_checks(check)
+        convergence_checks(check, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print("talus_tools readers: %s" % ("ok" if not failed else "%d failed" % len(failed)))
