@@ -2,7 +2,7 @@
 """The slope study's observed convergence, from the measures tables of several resolutions:
 
   PYTHONPATH=tools tools/study_convergence.py CSV [CSV ...] [--measures P1w_R,...] [--effect P1w_R]
-                                              [--out FILE]
+                                              [--n-fallback] [--out FILE]
 
 CSV: tables of tools/study_measures.py (docs/study_measures_dp01.csv, ..._dp005.csv, ...), one
 row per run. Runs of one scheme, angle, seed and coupling at several dp are one series
@@ -15,7 +15,9 @@ its series says "grid"). Prints two markdown tables:
    value;
 2. the rock effect X - N of --effect (default P1w_R, m) per scheme, angle, coupling and dp: the
    mean over placements, its spread (sample sd), its error estimate and whether |X - N|
-   exceeds error + spread there ("resolved").
+   exceeds error + spread there ("resolved"). N is the run without rocks of that angle and dp;
+   with --n-fallback, where none ran, the finest coarser one (say so: it assumes that the
+   rock-free answer has converged there), and the table names the dp of the N it used.
 
 --out FILE also writes table 2 as CSV. Errors print one line to stderr and exit 1.
 """
@@ -71,6 +73,7 @@ def main():
     ap.add_argument("csv", nargs="+")
     ap.add_argument("--measures", default=",".join(MEASURES))
     ap.add_argument("--effect", default="P1w_R")
+    ap.add_argument("--n-fallback", action="store_true")
     ap.add_argument("--out")
     a = ap.parse_args()
     measures = [m for m in a.measures.split(",") if m]
@@ -92,15 +95,18 @@ def main():
             rel = f" ({100 * err / abs(f):.0f} %)" if err is not None and f != 0 else ""
             print(f"| {name(k)} | " + " | ".join(fmt(s[k].get(d)) for d in dps) + f" | {fmt(err)}{rel} | {how} |")
 
-    v = convergence.verdicts(rows, a.effect)
+    v = convergence.verdicts(rows, a.effect, a.n_fallback)
     print(f"\nrock effect on {a.effect}: X - N\n")
-    print("| scheme | angle | coupling | dp | placements | X - N (mean) | spread | error | verdict |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| scheme | angle | coupling | dp | placements | X - N (mean) | against N | spread | error | verdict |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for g in v:
+        n_at = "" if g["n_dp"] == g["dp"] else f" (N at dp {g['n_dp']:g})"
         print(f"| {g['scheme']} | {g['angle_deg']} | {g['rock_stress']} | {g['dp']:g} | {g['n']} | "
-              f"{g['effect']:+.3f} | {fmt(g['spread'])} | {fmt(g['error'])} | {g['verdict']} |")
+              f"{g['effect']:+.3f} | {100 * g['effect'] / g['n_value']:+.0f} %{n_at} | {fmt(g['spread'])} | "
+              f"{fmt(g['error'])} | {g['verdict']} |")
     if a.out:
-        cols = ["scheme", "angle_deg", "rock_stress", "dp", "n", "effect", "spread", "error", "verdict"]
+        cols = ["scheme", "angle_deg", "rock_stress", "dp", "n", "effect", "n_value", "n_dp", "spread", "error",
+                "verdict"]
         try:
             with open(a.out, "w", newline="") as f:
                 w = csv.DictWriter(f, fieldnames=cols)

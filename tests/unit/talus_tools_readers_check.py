@@ -266,6 +266,13 @@ def convergence_checks(check, work):
     check(m["n"] == 2 and abs(m["error"] - 0.6) < 1e-12 and m["verdict"] == "not resolved",
           "convergence: at dp 0.05 the error is r1's last change, 0.6, not the grid's: %s" % m)
     check(v[0.1]["verdict"] == "unknown", "convergence: the coarsest dp has no error estimate")
+    # Without N at the finest dp: no effect there, unless the coarser N stands in for it.
+    no_fine_n = [r for r in rows if not (r["scheme"] == "N" and r["dp"] == 0.025)]
+    check(0.025 not in {g["dp"] for g in cv.verdicts(no_fine_n, "P1w_R")},
+          "convergence: no N at a dp, no effect there")
+    fb = {g["dp"]: g for g in cv.verdicts(no_fine_n, "P1w_R", fallback=True)}
+    check(fb[0.025]["n_dp"] == 0.05 and abs(fb[0.025]["effect"] + 0.45) < 1e-12 and fb[0.05]["n_dp"] == 0.05,
+          "convergence: with fallback the finest coarser N stands in, and says its dp: %s" % fb[0.025])
     csv_path = os.path.join(work, "conv.csv")
     with open(csv_path, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=["scheme", "angle_deg", "dp", "seed", "rock_stress", "P1w_R"])
@@ -276,7 +283,7 @@ def convergence_checks(check, work):
     out = subprocess.run([sys.executable, tool, csv_path, "--measures", "P1w_R"], capture_output=True, text=True,
                          env=env)
     check(out.returncode == 0 and "| H45_r1 (skin) | 1.800 | 2.400 | 2.600 | 0.100 (4 %) | Richardson, p = 1.58 |"
-          in out.stdout and "| H | 45 | skin | 0.025 | 2 | -0.450 | 0.071 | 0.100 | resolved |" in out.stdout,
+          in out.stdout and "| H | 45 | skin | 0.025 | 2 | -0.450 | -15 % | 0.071 | 0.100 | resolved |" in out.stdout,
           "study_convergence.py: the tables of the made-up rows")
     bad = os.path.join(work, "conv_bad.csv")
     open(bad, "w").write("scheme,angle_deg,dp,P1w_R\nN,45,0.1,x\n")

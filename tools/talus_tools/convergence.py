@@ -58,16 +58,38 @@ def series(rows, measure):
     return out
 
 
-def rock_effect(rows, measure):
-    """{identity of a rock run: {dp: X - N}}: each rock run against the run without rocks (seed "")
-    of its angle and dp, in the measure's units. Runs without their N are left out."""
+def n_reference(rows, measure, fallback=False):
+    """{(angle, dp): (N's value, the dp it was run at)} for every angle and dp of the rows. N is
+    the run without rocks of that angle and dp; with fallback, where there is none, the finest N
+    of that angle that is coarser (for a slope whose rock-free answer has converged, which the
+    caller states)."""
     s = series(rows, measure)
-    n_runs = {(k[1], dp): v for k, by in s.items() if k[0] == "N" for dp, v in by.items()}
+    n_runs = {}
+    for k, by in s.items():
+        if k[0] == "N":
+            for dp, v in by.items():
+                n_runs[(k[1], dp)] = (v, dp)
+    out = dict(n_runs)
+    if fallback:
+        for k, by in s.items():
+            for dp in by:
+                if (k[1], dp) not in out:
+                    coarser = [d for (a, d) in n_runs if a == k[1] and d > dp]
+                    if coarser:
+                        out[(k[1], dp)] = n_runs[(k[1], min(coarser))]
+    return out
+
+
+def rock_effect(rows, measure, fallback=False):
+    """{identity of a rock run: {dp: X - N}}: each rock run against the run without rocks of its
+    angle and dp (n_reference), in the measure's units. Runs without an N are left out."""
+    s = series(rows, measure)
+    ref = n_reference(rows, measure, fallback)
     out = {}
     for k, by in s.items():
         if k[0] == "N":
             continue
-        d = {dp: v - n_runs[(k[1], dp)] for dp, v in by.items() if (k[1], dp) in n_runs}
+        d = {dp: v - ref[(k[1], dp)][0] for dp, v in by.items() if (k[1], dp) in ref}
         if d:
             out[k] = d
     return out
@@ -81,13 +103,14 @@ def sample_sd(values):
     return math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
 
 
-def verdicts(rows, measure):
+def verdicts(rows, measure, fallback=False):
     """One dict per (scheme, angle, coupling, dp) of rock runs: n placements (the grid and the
     seeds alike), the mean effect X - N, its spread over placements, its error estimate (the
     mean over the seeded placements that have a coarser run of the same rocks; None where none
     has) and whether |effect| exceeds error +
     spread ("resolved"), cannot be told ("unknown": no error estimate) or does not."""
-    eff = rock_effect(rows, measure)
+    eff = rock_effect(rows, measure, fallback)
+    ref = n_reference(rows, measure, fallback)
     errs = {}
     for k, by in eff.items():
         if not k[2]:
@@ -111,6 +134,7 @@ def verdicts(rows, measure):
             verdict = "unknown"
         else:
             verdict = "resolved" if abs(mean) > err + (sd or 0.0) else "not resolved"
+        n_value, n_dp = ref[(g[1], g[3])]
         out.append(dict(scheme=g[0], angle_deg=g[1], rock_stress=g[2], dp=g[3], n=len(vals),
-                        effect=mean, spread=sd, error=err, verdict=verdict))
+                        effect=mean, spread=sd, error=err, verdict=verdict, n_value=n_value, n_dp=n_dp))
     return out
