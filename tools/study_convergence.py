@@ -26,7 +26,7 @@ import csv
 import math
 import sys
 
-from talus_tools import convergence
+from talus_tools import ReadError, convergence, measures_table
 
 MEASURES = ("P1w_R", "P2w_R", "front_advance_m", "displaced_area_m2", "slip_depth_m")
 
@@ -34,28 +34,6 @@ MEASURES = ("P1w_R", "P2w_R", "front_advance_m", "displaced_area_m2", "slip_dept
 def fail(msg):
     print(f"study_convergence.py: error: {msg}", file=sys.stderr)
     sys.exit(1)
-
-
-def read_rows(paths, measures):
-    rows = []
-    for p in paths:
-        try:
-            with open(p, newline="") as f:
-                rd = csv.DictReader(f)
-                need = {"scheme", "angle_deg", "dp"} | set(measures)
-                missing = need - set(rd.fieldnames or [])
-                if missing:
-                    fail(f"{p}: line 1: header: expected the columns {', '.join(sorted(missing))}")
-                for line, r in enumerate(rd, start=2):
-                    for m in need - {"scheme"}:
-                        try:
-                            float(r[m])
-                        except (TypeError, ValueError):
-                            fail(f"{p}: line {line}: {m}: expected a number, got {r[m]!r}")
-                    rows.append(r)
-        except OSError as e:
-            fail(f"{p}: {e.strerror}")
-    return rows
 
 
 def name(key):
@@ -77,7 +55,10 @@ def main():
     ap.add_argument("--out")
     a = ap.parse_args()
     measures = [m for m in a.measures.split(",") if m]
-    rows = read_rows(a.csv, set(measures) | {a.effect})
+    try:
+        rows = measures_table.read(a.csv, set(measures) | {a.effect})
+    except ReadError as e:
+        fail(str(e))
 
     for m in measures:
         s = {k: v for k, v in convergence.series(rows, m).items() if len(v) >= 2}

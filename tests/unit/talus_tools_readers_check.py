@@ -15,6 +15,9 @@
                their list (study_cases.csv) read back
   convergence  the observed order and error estimate of made-up series with known limits, the rock
                effect's verdict, and tools/study_convergence.py's tables and its one-line error
+  bands        tools/study_bands.py on made-up rows: the grid run and the random placements'
+               mean, sd and range per angle, another coupling's rows left out, the figure
+               written, and a missing column as one line naming the file
   errors       a missing folder, a malformed run.json, a CSV that is not a probe file, or a missing
                or malformed study_cases.csv raise ReadError with one line naming the file
 
@@ -316,6 +319,35 @@ def upper_bound_checks(check, talus, work):
           "upper_bound: H holds each of the %d rocks by a motion that never starts" % n)
 
 
+def bands_checks(check, work):
+    """tools/study_bands.py on made-up rows with known ensemble statistics."""
+    path = os.path.join(work, "bands.csv")
+    rows = [dict(scheme="N", angle_deg="45", dp="0.05", seed="", rock_stress="none", P1w_R="3.0"),
+            dict(scheme="H", angle_deg="45", dp="0.05", seed="", rock_stress="skin", P1w_R="2.4"),
+            dict(scheme="H", angle_deg="45", dp="0.05", seed="", rock_stress="adami", P1w_R="3.1")]
+    rows += [dict(scheme="H", angle_deg="45", dp="0.05", seed=str(k + 1), rock_stress="skin", P1w_R=v)
+             for k, v in enumerate(("2.0", "2.2", "2.6"))]
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    tool = os.path.join(os.path.dirname(XML_CASES), "tools", "study_bands.py")
+    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(XML_CASES), "tools"))
+    png = os.path.join(work, "bands.png")
+    out = subprocess.run([sys.executable, tool, path, "--measures", "P1w_R", "--out", png], capture_output=True,
+                         text=True, env=env)
+    # The three seeds: mean 2.2667, sample sd 0.3055, range 2.0-2.6; the adami grid run left out.
+    check(out.returncode == 0 and "| P1w_R | H | 45 | 0.05 | random | 3 | 2.267 | 0.306 | 2.000 | 2.600 |" in out.stdout
+          and "| P1w_R | H | 45 | 0.05 | grid | 1 | 2.400 |" in out.stdout and "3.100" not in out.stdout
+          and os.path.getsize(png) > 0,
+          "study_bands.py: the grid run, the seeds' mean, sd and range, adami left out, the figure: %s%s"
+          % (out.stdout[-300:], out.stderr))
+    out = subprocess.run([sys.executable, tool, path, "--measures", "P9_R", "--out", png], capture_output=True,
+                         text=True, env=env)
+    check(out.returncode == 1 and out.stderr.strip().count("\n") == 0 and "bands.csv: line 1" in out.stderr
+          and "P9_R" in out.stderr, "study_bands.py: a missing column is one line: %s" % out.stderr.strip())
+
+
 def main():
     talus = sys.argv[1]
     failed = []
@@ -407,6 +439,7 @@ def main():
         upper_bound_checks(check, talus, work)
         ensemble_checks(check)
         convergence_checks(check, work)
+        bands_checks(check, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print("talus_tools readers: %s" % ("ok" if not failed else "%d failed" % len(failed)))

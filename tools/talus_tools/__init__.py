@@ -6,6 +6,7 @@ use them. The readers:
   bodies        bodies.csv, the rigid bodies' time series
   run_summary   run.json, the run's machine-readable summary beside run.log
   study_list    study_cases.csv, the slope study's list of cases (tools/study_cases.py)
+  measures_table  the slope study's measures tables (tools/study_measures.py), one row per run
 
 and beside them case_xml (variants of a case's XML text), srf_sweep (the factor of safety by
 strength reduction), footing and column_phi30 (the cases that a bench and a test share), slope_measures (the slope
