@@ -15,7 +15,9 @@ its series says "grid"). Prints two markdown tables:
    value;
 2. the rock effect X - N of --effect (default P1w_R, m) per scheme, angle, coupling and dp: the
    mean over placements, its spread (sample sd), its error estimate and whether |X - N|
-   exceeds error + spread there ("resolved"). N is the run without rocks of that angle and dp;
+   exceeds error + spread there ("resolved"); where one placement ran at a dp, the spread is
+   that of the nearest coarser dp with two or more, named beside it. N is the run without
+   rocks of that angle and dp;
    with --n-fallback, where none ran, the finest coarser one (say so: it assumes that the
    rock-free answer has converged there), and the table names the dp of the N it used.
 
@@ -82,12 +84,13 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     for g in v:
         n_at = "" if g["n_dp"] == g["dp"] else f" (N at dp {g['n_dp']:g})"
+        sd_at = "" if g["spread_dp"] in (None, g["dp"]) else f" (dp {g['spread_dp']:g})"
         print(f"| {g['scheme']} | {g['angle_deg']} | {g['rock_stress']} | {g['dp']:g} | {g['n']} | "
-              f"{g['effect']:+.3f} | {100 * g['effect'] / g['n_value']:+.0f} %{n_at} | {fmt(g['spread'])} | "
+              f"{g['effect']:+.3f} | {100 * g['effect'] / g['n_value']:+.0f} %{n_at} | {fmt(g['spread'])}{sd_at} | "
               f"{fmt(g['error'])} | {g['verdict']} |")
     if a.out:
-        cols = ["scheme", "angle_deg", "rock_stress", "dp", "n", "effect", "n_value", "n_dp", "spread", "error",
-                "verdict"]
+        cols = ["scheme", "angle_deg", "rock_stress", "dp", "n", "effect", "n_value", "n_dp", "spread", "spread_dp",
+                "error", "verdict"]
         try:
             with open(a.out, "w", newline="") as f:
                 w = csv.DictWriter(f, fieldnames=cols)

@@ -269,6 +269,15 @@ def convergence_checks(check, work):
     check(m["n"] == 2 and abs(m["error"] - 0.6) < 1e-12 and m["verdict"] == "not resolved",
           "convergence: at dp 0.05 the error is r1's last change, 0.6, not the grid's: %s" % m)
     check(v[0.1]["verdict"] == "unknown", "convergence: the coarsest dp has no error estimate")
+    # One placement at the finest dp: its spread is the one of dp 0.05 (r1 -0.6 and the grid
+    # -0.1: sd 0.354), so -0.4 against 0.1 + 0.354 is not resolved.
+    one = {g["dp"]: g for g in cv.verdicts([r for r in rows if r["seed"] != "2"], "P1w_R")}[0.025]
+    check(one["n"] == 1 and one["spread_dp"] == 0.05 and abs(one["spread"] - 0.5 / 2 ** 0.5) < 1e-12
+          and one["verdict"] == "not resolved",
+          "convergence: one placement takes the spread of the nearest coarser dp with two: %s" % one)
+    lone = [r for r in rows if r["seed"] == "1" or r["scheme"] == "N"]
+    check({g["dp"]: g for g in cv.verdicts(lone, "P1w_R")}[0.025]["verdict"] == "unknown (no spread)",
+          "convergence: one placement at every dp: no spread, no verdict")
     # Without N at the finest dp: no effect there, unless the coarser N stands in for it.
     no_fine_n = [r for r in rows if not (r["scheme"] == "N" and r["dp"] == 0.025)]
     check(0.025 not in {g["dp"] for g in cv.verdicts(no_fine_n, "P1w_R")},

@@ -107,8 +107,10 @@ def verdicts(rows, measure, fallback=False):
     """One dict per (scheme, angle, coupling, dp) of rock runs: n placements (the grid and the
     seeds alike), the mean effect X - N, its spread over placements, its error estimate (the
     mean over the seeded placements that have a coarser run of the same rocks; None where none
-    has) and whether |effect| exceeds error +
-    spread ("resolved"), cannot be told ("unknown": no error estimate) or does not."""
+    has) and whether |effect| exceeds error + spread ("resolved"), cannot be told ("unknown": no
+    error estimate; "unknown (no spread)": one placement here and at every coarser dp) or does
+    not. Where one placement ran at a dp, the spread is that of the nearest coarser dp with two
+    or more, and spread_dp names it."""
     eff = rock_effect(rows, measure, fallback)
     ref = n_reference(rows, measure, fallback)
     errs = {}
@@ -123,18 +125,29 @@ def verdicts(rows, measure, fallback=False):
     for k, by in eff.items():
         for dp, v in by.items():
             groups.setdefault((k[0], k[1], k[3], dp), []).append(v)
+    sds = {g: sample_sd(v) for g, v in groups.items()}
     out = []
     for g in sorted(groups, key=lambda g: (g[0], float(g[1]), g[2], -g[3])):
         vals = groups[g]
         mean = sum(vals) / len(vals)
-        sd = sample_sd(vals)
+        sd, sd_dp = sds[g], g[3]
+        if sd is None:
+            # One placement says nothing of the scatter between placements: the spread of the
+            # nearest coarser dp that has two or more stands in for it.
+            coarser = sorted(h[3] for h in sds if h[:3] == g[:3] and h[3] > g[3] and sds[h] is not None)
+            if coarser:
+                sd_dp = coarser[0]
+                sd = sds[g[:3] + (sd_dp,)]
         e = errs.get(g)
         err = sum(e) / len(e) if e else None
         if err is None:
             verdict = "unknown"
+        elif sd is None:
+            verdict = "unknown (no spread)"
         else:
-            verdict = "resolved" if abs(mean) > err + (sd or 0.0) else "not resolved"
+            verdict = "resolved" if abs(mean) > err + sd else "not resolved"
         n_value, n_dp = ref[(g[1], g[3])]
         out.append(dict(scheme=g[0], angle_deg=g[1], rock_stress=g[2], dp=g[3], n=len(vals),
-                        effect=mean, spread=sd, error=err, verdict=verdict, n_value=n_value, n_dp=n_dp))
+                        effect=mean, spread=sd, spread_dp=sd_dp if sd is not None else None, error=err,
+                        verdict=verdict, n_value=n_value, n_dp=n_dp))
     return out
