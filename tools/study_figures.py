@@ -2,7 +2,7 @@
 """Results of the earth-rock aggregate slope study (docs/study.md) from a
 `talus sweep` output directory and the case directory of tools/study_cases.py:
 
-  tools/study_figures.py CASES_DIR SWEEP_OUT [--time 5] [--outdir D]
+  tools/study_figures.py CASES_DIR SWEEP_OUT [--time 5] [--outdir D] [--fig6 N45,H45]
 
 writes to D (default SWEEP_OUT):
   study_results.csv  every case: scheme, angle, rocks, blending ratio, and at t = --time (or
@@ -18,7 +18,8 @@ writes to D (default SWEEP_OUT):
   fig8_r_angle.png   R at P1 and at P2 against the slope angle, the three schemes (Fig. 8): the
                      grid layout as points, and where random placements ran, their mean with
                      error bars from the least to the largest;
-  fig6_velocity.png  |v| of the 45 deg slope at three times, no rocks and huge rocks (Fig. 6);
+  fig6_velocity.png  |v| of the 45 deg slope at three times, one row per case of --fig6 that ran
+                     (default N45 and H45: no rocks and huge rocks on the grid; Fig. 6);
   geometry.png       the drawing of the 45 deg case with small rocks: slope, walls, rocks, probes.
 Prints the table. Missing cases are listed and left out of the figures. Errors print one line
 and exit 1. numpy, matplotlib and h5py only.
@@ -34,9 +35,7 @@ from talus_tools import ReadError
 from talus_tools import probes as probes_csv
 from talus_tools import run_summary
 from talus_tools import study_list
-
-SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
-COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
+from talus_tools.study_list import COLOUR, SCHEME_NAME
 
 
 def fail(msg):
@@ -70,6 +69,7 @@ def main():
     ap.add_argument("sweep")
     ap.add_argument("--time", type=float, default=5.0)
     ap.add_argument("--outdir")
+    ap.add_argument("--fig6", default="N45,H45", help="the cases of Fig. 6, one row each (default N45,H45)")
     args = ap.parse_args()
     out = args.outdir or args.sweep
     os.makedirs(out, exist_ok=True)
@@ -179,8 +179,8 @@ def main():
 
     import h5py
 
-    # Fig. 6: |v| of the 45 deg slope, no rocks and huge rocks.
-    panels = [c for c in ("N45", "H45") if c in probes]
+    # Fig. 6: |v| of the 45 deg slope, the cases of --fig6 that ran.
+    panels = [c for c in args.fig6.split(",") if c in probes]
     if panels:
         times = [t_end / 5, t_end / 2, t_end]
         fig, axes = plt.subplots(len(panels), 3, figsize=(15, 3.2 * len(panels)), squeeze=False)

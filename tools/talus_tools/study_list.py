@@ -8,6 +8,10 @@ from talus_tools.errors import ReadError
 
 REQUIRED = ("case", "scheme", "angle_deg")
 
+# The study's three rock schemes as its figures name and colour them.
+SCHEME_NAME = {"N": "no rocks", "S": "small rocks (0.2 m)", "H": "huge rocks (0.4 m)"}
+COLOUR = {"N": "C0", "S": "C1", "H": "C2"}
+
 
 def read(cases_dir):
     """The rows of CASES_DIR/study_cases.csv as dicts, in the file's order. A missing file, or one

@@ -8,8 +8,8 @@ shows the shear layer of a slide over its base, and whether a probe sits inside 
 
 Prints one line per bin: the bin's middle height (m), the particle count, mean vx and vy (m/s),
 then the height where vx first reaches 90 % of the strip's top bin (the layer's thickness).
-docs/study.md ("45 deg at both resolutions") uses it on N45 at t = 1 s. Errors print one line
-and exit with status 1.
+docs/notes/study-history.md ("Why the toe does not converge") uses it on N45 at t = 0.5-2 s.
+Errors print one line and exit with status 1.
 """
 import argparse
 import sys
