@@ -276,6 +276,13 @@ if("soil" IN_LIST TALUS_MODULES)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/bench/disc_drag.py --talus $<TARGET_FILE:talus>
               --channel periodic --sizes 4,8 --travel 0.2 --bin 0.02 --steady 0.04 --check 4)
     set_tests_properties(disc_drag_channel PROPERTIES LABELS long)
+    # The same with the rock skin (rock_stress="skin", the slope study's coupling), which
+    # resolves a disc from 6 across: 6 must be within 5 % of 8 (about 20 min on 1 thread).
+    add_test(NAME disc_drag_channel_skin
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/bench/disc_drag.py --talus $<TARGET_FILE:talus>
+              --channel periodic --sizes 6,8 --travel 0.2 --bin 0.02 --steady 0.04 --check 6
+              --set rock_stress=skin --threads 1)
+    set_tests_properties(disc_drag_channel_skin PROPERTIES LABELS long)
     # phi = psi = 20 deg (associated flow) against Prandtl-Reissner's N_c = 14.83: the peak
     # load within 15 % at B/dp = 10 and 20 (about 2 and 12 min).
     foreach(case "10;0.02" "20;0.01")

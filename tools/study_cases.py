@@ -40,13 +40,16 @@ The case (SI units, 2D plane strain, y up):
     SEEDS_STABLE = 3 at the others: 97 cases. tools/study_measures.py reduces each scheme,
     angle and dp at random to a mean and a spread (study_ensemble.csv).
 --quick: dp 0.1 m, tmax 0.1 s, snapshots every 0.05 s: the whole sweep in minutes (CI).
-Rock size: the soil-rock coupling needs a rock at least MIN_ROCK_PARTICLES = 4 particles
-across (docs/validation.md, "How small a rock the coupling resolves": with rock_stress="adami"
-a disc's drag is within 5 % of the finest from 4 across, and 25-32 % low at 2 across; with the
-skin it is 6.7 % above 8 across at 4 across, and at 8 across 0.3 % above the rough cylinder's
-limit, so the 0.2 m rocks at dp 0.05 m hold the soil a little too well). A dp that makes a scheme's rocks
-smaller is refused, so the 0.2 m rocks need dp <= 0.05 m; --quick (a check of the pipeline, not
-of the figures) and --allow-small-rocks lift the refusal.
+Rock size (docs/validation.md, "How small a rock the coupling resolves", a disc dragged
+through soil in a periodic channel): a rock fewer than MIN_ROCK_PARTICLES = 4 particles across
+is refused, since there no coupling is within 5 % of the finest (Adami's ghost particles are
+25-32 % low at 2 across). From 4 across rock_stress="adami" is within 5 %; the skin, the
+study's coupling, is 6.7 % above 8 across at 4 across and 4.7 % at 6 across, so it resolves a
+rock from RESOLVED_ROCK_PARTICLES["skin"] = 6 across: the 0.4 m rocks at dp <= 0.05 m and the
+0.2 m rocks at dp <= 0.025 m of the study's halving series. A case whose rocks lie between the
+two sizes is written with a warning: it is a level of the convergence series (the study runs
+dp 0.1, 0.05 and 0.025 m), not a figure of the study's answer. --quick (a check of the
+pipeline, not of the figures) and --allow-small-rocks lift the refusal.
 Writes OUTDIR/<scheme><angle>.xml (e.g. S45.xml, N27.5.xml) and OUTDIR/study_cases.csv (case,
 scheme, angle, rocks, blending ratio, pitch). Python standard library only.
 """
@@ -80,7 +83,8 @@ MIN_GAP = 0.5
 # the particle lattice at dp 0.1, 0.05 and 0.025 m, and one seed's layout is the same at all.
 PLACEMENT_LATTICE = 0.1
 MAX_TRIES = 200000
-MIN_ROCK_PARTICLES = 4   # particles across a rock that the coupling resolves (docstring)
+MIN_ROCK_PARTICLES = 4   # particles across a rock below which a case is refused (docstring)
+RESOLVED_ROCK_PARTICLES = {"adami": 4, "skin": 6}  # from which each coupling is within 5 % (docstring)
 CREST, RUNOUT = 10.0, 25.0
 # The time integration: drift-kick-drift at CFL 0.4, half the steps of the symplectic scheme at
 # CFL 0.2 and one force pass per step. On N45, H45 and S45 at dp 0.1 m it moves P1 and P2 at
@@ -287,6 +291,11 @@ def main():
                          % (args.dp, a, round(a / args.dp), MIN_ROCK_PARTICLES, a / MIN_ROCK_PARTICLES))
             print("study_cases.py: warning: the %g m rocks are %g particles across, fewer than the %d the "
                   "coupling resolves" % (a, round(a / args.dp), MIN_ROCK_PARTICLES), file=sys.stderr)
+        elif a and a in sizes_used and a / args.dp < RESOLVED_ROCK_PARTICLES[args.rock_stress] - 1e-9:
+            print("study_cases.py: warning: the %g m rocks are %g particles across; rock_stress=\"%s\" resolves a "
+                  "rock from %d (dp <= %.3g m): these cases are a level of the convergence series, not the study's "
+                  "answer" % (a, round(a / args.dp), args.rock_stress, RESOLVED_ROCK_PARTICLES[args.rock_stress],
+                              a / RESOLVED_ROCK_PARTICLES[args.rock_stress]), file=sys.stderr)
     try:
         seeds = [int(v) for v in args.seeds.split(",")] if args.seeds else [None]
     except ValueError:
