@@ -4,6 +4,7 @@ resolutions (tools/study_measures.py), so that it can be drawn again from what d
 
   PYTHONPATH=tools tools/study_bands.py CSV [CSV ...] [--measures P1w_R,P2w_R] [--coupling skin]
                                         [--out fig8_bands.png] [--title T]
+                                        [--series SERIES [SERIES ...] --angles 25,45 --out7 fig7_bands.png]
 
 One panel per measure (default the window probes P1w and P2w, R in m), the measure at the
 table's time against the slope angle:
@@ -12,7 +13,10 @@ table's time against the slope angle:
 - where random placements ran, their mean (open marker, dotted line, 0.3 deg to the right of
   the grid's point) with a band from the least to the largest of them, and the number of
   placements above it.
-Rows of another coupling than --coupling are left out (the rock-free runs, coupling "none",
+With --series (tables of tools/study_measures.py --series), also Fig. 7: the material P1's R
+against time, one panel per angle of --angles, each scheme and dp, the grid runs as lines and
+the random placements as their mean (dotted) in a band from the least to the largest at each
+sample time. Rows of another coupling than --coupling are left out (the rock-free runs, coupling "none",
 are always kept), so that one figure holds one coupling. Prints the plotted values as a
 markdown table: scheme, angle, dp, placement, n, mean, sd, min, max. Errors print one line to
 stderr and exit 1. numpy and matplotlib.
@@ -49,6 +53,50 @@ def groups(rows, measure):
     return {k: sorted(v) for k, v in out.items()}
 
 
+def fig7(plt, rows, angles, out, title):
+    """Fig. 7 of the series rows: P1's R against time per angle; prints nothing."""
+    fig, axes = plt.subplots(1, len(angles), figsize=(5.6 * len(angles), 4.4), sharey=False, squeeze=False)
+    for ax, angle in zip(axes[0], angles):
+        runs = {}
+        for r in rows:
+            if abs(float(r["angle_deg"]) - angle) > 1e-9:
+                continue
+            key = (r["scheme"], float(r["dp"]), ensemble.placement(r.get("seed", "")))
+            runs.setdefault(key, {}).setdefault(r["case"] + "/" + r["dp"], {})[round(float(r["time_s"]), 6)] = \
+                float(r["P1_R"])
+        for (scheme, dp, placement), by_run in sorted(runs.items(), key=lambda kv: ("NSH".find(kv[0][0]), -kv[0][1],
+                                                                                     kv[0][2])):
+            c = COLOUR.get(scheme, "k")
+            ls = "--" if dp >= 0.1 - 1e-9 else "-"
+            times = sorted(set.intersection(*[set(v) for v in by_run.values()]))
+            if not times:
+                continue
+            vals = [[v[t] for t in times] for v in by_run.values()]
+            name = f"{SCHEME_NAME.get(scheme, scheme)}, dp {dp:g} m"
+            if placement == "grid" and len(vals) == 1:
+                ax.plot(times, vals[0], ls, c=c, lw=1.2, label=name + (", grid" if scheme != "N" else ""))
+                continue
+            lo = [min(col) for col in zip(*vals)]
+            hi = [max(col) for col in zip(*vals)]
+            mean = [sum(col) / len(col) for col in zip(*vals)]
+            ax.fill_between(times, lo, hi, color=c, alpha=0.18, lw=0)
+            ax.plot(times, mean, ":", c=c, lw=1.4, label=f"{name}, {len(vals)} random placements: mean and range")
+        ax.set_title(f"P1 (slope top), {angle:g} deg")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("R (m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6.5)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    try:
+        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+        fig.savefig(out, dpi=110)
+    except OSError as e:
+        fail(f"{out}: {e.strerror}")
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("csv", nargs="+")
@@ -56,6 +104,9 @@ def main():
     ap.add_argument("--coupling", default="skin", help="the rock coupling to draw (rock_stress column)")
     ap.add_argument("--out", default="fig8_bands.png")
     ap.add_argument("--title", default="")
+    ap.add_argument("--series", nargs="+", help="tables of tools/study_measures.py --series: also Fig. 7")
+    ap.add_argument("--angles", default="25,45", help="Fig. 7's panels (deg)")
+    ap.add_argument("--out7", default="fig7_bands.png")
     a = ap.parse_args()
     measures = [m for m in a.measures.split(",") if m]
     if not measures:
@@ -112,6 +163,16 @@ def main():
     except OSError as e:
         fail(f"{a.out}: {e.strerror}")
     plt.close(fig)
+    if a.series:
+        try:
+            angles = [float(v) for v in a.angles.split(",") if v]
+            srows = measures_table.read(a.series, {"time_s", "P1_R"})
+        except ValueError:
+            fail(f"--angles: expected comma-separated numbers, got {a.angles!r}")
+        except ReadError as e:
+            fail(str(e))
+        srows = [r for r in srows if r.get("rock_stress", "none") in ("none", "", a.coupling)]
+        fig7(plt, srows, angles, a.out7, a.title)
 
 
 if __name__ == "__main__":

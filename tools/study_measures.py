@@ -3,6 +3,7 @@
 of a `talus sweep`, beside the material probes P1 and P2:
 
   PYTHONPATH=tools tools/study_measures.py CASES_DIR SWEEP_OUT [--time 5] [--out FILE]
+                                           [--series FILE2] [--series-every 0.05]
 
 CASES_DIR is the directory of tools/study_cases.py (its study_cases.csv and NAME.xml), SWEEP_OUT
 the sweep's output (SWEEP_OUT/NAME/parts/part_NNNN.h5, probes.csv). A case is finished when
@@ -28,6 +29,14 @@ study_ensemble.csv:
 
   scheme, angle_deg, dp, placement, rock_stress, n, members, then per measure of ENSEMBLE_MEASURES its
   _mean, _sd (sample standard deviation, 0 for one run), _min and _max (talus_tools.ensemble)
+
+With --series, FILE2 gets the material probes' time series of every finished case, one row per
+sample every --series-every seconds up to the measures' time (the samples of probes.csv nearest
+each multiple), so that Fig. 7 can be drawn with its bands from what docs/ keeps
+(tools/study_bands.py --series):
+
+  case, scheme, angle_deg, dp, seed, placement, rock_stress, time_s,
+  P1_ux, P1_uy, P1_R, P2_ux, P2_uy, P2_R
 
 The geometry (P1, P2, toe, H, dp) is read from each case file. Prints the tables. Errors print
 one line to stderr and exit 1. numpy and h5py only.
@@ -74,6 +83,27 @@ def material_probes(run_dir, t):
             float(cols["time"][k]))
 
 
+SERIES_HEADER = ["case", "scheme", "angle_deg", "dp", "seed", "placement", "rock_stress", "time_s",
+                 "P1_ux", "P1_uy", "P1_R", "P2_ux", "P2_uy", "P2_R"]
+
+
+def probe_series(run_dir, every, t_end):
+    """[(t, P1_ux, P1_uy, P1_R, P2_ux, P2_uy, P2_R)] of run_dir/probes.csv at the samples nearest
+    0, every, 2 every, ... up to t_end, each sample once."""
+    path = os.path.join(run_dir, "probes.csv")
+    cols = probes_csv.read(path)
+    names = [f"{p}.{c}" for p in ("P1", "P2") for c in ("ux", "uy", "R")]
+    vals = [probes_csv.column(cols, n, path) for n in names]
+    t = cols["time"]
+    out, seen = [], set()
+    for k in range(int(round(t_end / every)) + 1):
+        i = int(np.argmin(np.abs(t - k * every)))
+        if i not in seen and abs(t[i] - k * every) <= 0.5 * every:
+            seen.add(i)
+            out.append((float(t[i]),) + tuple(float(v[i]) for v in vals))
+    return out
+
+
 def run_cost(run_dir):
     """[particles, steps, threads, wall_s] of run_dir/run.json as strings ("" where absent)."""
     try:
@@ -89,7 +119,11 @@ def main():
     ap.add_argument("sweep")
     ap.add_argument("--time", type=float, default=5.0)
     ap.add_argument("--out")
+    ap.add_argument("--series", help="also the material probes' time series of every finished case (CSV)")
+    ap.add_argument("--series-every", type=float, default=0.05, help="the series' sample interval (s)")
     args = ap.parse_args()
+    if args.series_every <= 0:
+        fail(f"--series-every: expected a positive interval, got {args.series_every:g}")
     for d in (args.cases, args.sweep):
         if not os.path.isdir(d):
             fail(f"{d}: no such directory")
@@ -99,7 +133,7 @@ def main():
         fail(str(e))
     out = args.out or os.path.join(args.sweep, "study_measures.csv")
 
-    rows, table, unfinished = [], [], []
+    rows, table, unfinished, series = [], [], [], []
     for m in meta:
         c = m["case"]
         run_dir = os.path.join(args.sweep, c)
@@ -112,6 +146,7 @@ def main():
             p1r, p2r, tp = material_probes(run_dir, v["time_s"])
             coupling = sm.rock_coupling_from_xml(os.path.join(args.cases, c + ".xml"))
             cost = run_cost(run_dir)
+            ser = probe_series(run_dir, args.series_every, v["time_s"]) if args.series else []
         except ReadError as e:
             fail(str(e))
         if abs(tp - v["time_s"]) > 0.02:
@@ -123,6 +158,7 @@ def main():
                 fmt(v["time_s"])] + [fmt(v[k]) for k in sm.COLUMNS] + [fmt(p1r), fmt(p2r)] + cost
         rows.append(vals)
         table.append((c, v, p1r, p2r))
+        series += [vals[:7] + [fmt(x) for x in r] for r in ser]
     if not rows:
         fail(f"{args.sweep}: no finished case (no NAME/sweep.done)")
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
@@ -130,6 +166,13 @@ def main():
         w = csv.writer(f, lineterminator="\n")
         w.writerow(HEADER)
         w.writerows(rows)
+
+    if args.series:
+        os.makedirs(os.path.dirname(os.path.abspath(args.series)), exist_ok=True)
+        with open(args.series, "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(SERIES_HEADER)
+            w.writerows(series)
 
     print("%-7s %6s %8s %8s %5s %8s %8s %5s %8s %8s %9s %7s" % (
         "case", "t", "P1w_R", "P1_R", "P1w_n", "P2w_R", "P2_R", "P2w_n", "runout", "advance", "area_m2", "slip"))
@@ -153,7 +196,7 @@ def main():
             g["P2w_R_mean"], g["P2w_R_sd"], g["displaced_area_m2_mean"], g["displaced_area_m2_sd"]))
     if unfinished:
         print("not finished (no sweep.done), left out: " + ", ".join(unfinished))
-    print(f"wrote {out} and {out_e}")
+    print(f"wrote {out} and {out_e}" + (f", and the series to {args.series}" if args.series else ""))
 
 
 if __name__ == "__main__":

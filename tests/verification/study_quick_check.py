@@ -113,7 +113,9 @@ def ensemble_path(talus, work):
     """Two seeds of one scheme at one angle (H45_r1, H45_r2, quick mode) through the ensemble
     path: talus sweep, tools/study_measures.py, its study_ensemble.csv. The ensemble's row has
     n = 2, both members, and the mean, sample standard deviation (|a - b| / sqrt 2), min and max
-    of the two runs' P1w_R to 1e-5 m (the CSV's 6 digits); the two runs differ (other rocks)."""
+    of the two runs' P1w_R to 1e-5 m (the CSV's 6 digits); the two runs differ (other rocks).
+    Its --series table has each run at t = 0, 0.05 and 0.1 s, its last P1_R that of the
+    measures table, and tools/study_bands.py draws Figs. 7 and 8 from the two tables."""
     cases, out = os.path.join(work, "ens_cases"), os.path.join(work, "ens_out")
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_cases.py"), cases, "--quick", "--schemes", "H",
                     "--angles", "45", "--seeds", "1,2"], check=True, stdout=subprocess.DEVNULL)
@@ -121,8 +123,9 @@ def ensemble_path(talus, work):
     if r.returncode:
         return [f"ensemble: talus sweep exited {r.returncode}"]
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "tools"))
-    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_measures.py"), cases, out, "--time", "0.1"],
-                   check=True, stdout=subprocess.DEVNULL, env=env)
+    series = os.path.join(out, "study_series.csv")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_measures.py"), cases, out, "--time", "0.1",
+                    "--series", series], check=True, stdout=subprocess.DEVNULL, env=env)
     runs = {x["case"]: x for x in csv.DictReader(open(os.path.join(out, "study_measures.csv")))}
     groups = list(csv.DictReader(open(os.path.join(out, "study_ensemble.csv"))))
     problems = []
@@ -138,6 +141,20 @@ def ensemble_path(talus, work):
             problems.append(f"ensemble: P1w_R_{k} {g['P1w_R_' + k]}, the two runs give {v:.6g}")
     if a == b:
         problems.append("ensemble: seeds 1 and 2 give the same P1w_R")
+    ser = list(csv.DictReader(open(series)))
+    for c in ("H45_r1", "H45_r2"):
+        mine = [x for x in ser if x["case"] == c]
+        if [round(float(x["time_s"]), 6) for x in mine] != [0.0, 0.05, 0.1]:
+            problems.append(f"series: {c} at {[x['time_s'] for x in mine]}, not 0, 0.05 and 0.1 s")
+        elif abs(float(mine[-1]["P1_R"]) - float(runs[c]["P1_R"])) > 1e-9:
+            problems.append(f"series: {c}'s P1_R at 0.1 s {mine[-1]['P1_R']}, the measures {runs[c]['P1_R']}")
+    figs = [os.path.join(out, "fig8b.png"), os.path.join(out, "fig7b.png")]
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "study_bands.py"),
+                        os.path.join(out, "study_measures.csv"), "--out", figs[0], "--series", series, "--angles", "45",
+                        "--out7", figs[1]], stdout=subprocess.DEVNULL, env=env)
+    if r.returncode or not all(os.path.getsize(f) > 0 for f in figs if os.path.exists(f)) or \
+            not all(os.path.exists(f) for f in figs):
+        problems.append(f"study_bands.py exited {r.returncode} or wrote no figure")
     return problems
 
 
