@@ -53,6 +53,19 @@ def groups(rows, measure):
     return {k: sorted(v) for k, v in out.items()}
 
 
+def save(plt, fig, path, title):
+    """Writes fig to path (its folder made), with title above it if one is given."""
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    try:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        fig.savefig(path, dpi=110)
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    plt.close(fig)
+
+
 def fig7(plt, rows, angles, out, title):
     """Fig. 7 of the series rows: P1's R against time per angle; prints nothing."""
     fig, axes = plt.subplots(1, len(angles), figsize=(5.6 * len(angles), 4.4), sharey=False, squeeze=False)
@@ -86,15 +99,7 @@ def fig7(plt, rows, angles, out, title):
         ax.set_ylabel("R (m)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6.5)
-    if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    try:
-        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-        fig.savefig(out, dpi=110)
-    except OSError as e:
-        fail(f"{out}: {e.strerror}")
-    plt.close(fig)
+    save(plt, fig, out, title)
 
 
 def main():
@@ -154,15 +159,7 @@ def main():
         ax.set_ylabel(LABEL.get(m, m))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6.5)
-    if a.title:
-        fig.suptitle(a.title, fontsize=10)
-    fig.tight_layout()
-    try:
-        os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-        fig.savefig(a.out, dpi=110)
-    except OSError as e:
-        fail(f"{a.out}: {e.strerror}")
-    plt.close(fig)
+    save(plt, fig, a.out, a.title)
     if a.series:
         try:
             angles = [float(v) for v in a.angles.split(",") if v]
