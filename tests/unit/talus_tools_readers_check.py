@@ -17,7 +17,8 @@
                effect's verdict, and tools/study_convergence.py's tables and its one-line error
   bands        tools/study_bands.py on made-up rows: the grid run and the random placements'
                mean, sd and range per angle, another coupling's rows left out, the figure
-               written, and a missing column as one line naming the file
+               written, Fig. 7 from a made-up series, and a missing column as one line naming
+               the file
   errors       a missing folder, a malformed run.json, a CSV that is not a probe file, or a missing
                or malformed study_cases.csv raise ReadError with one line naming the file
 
@@ -351,6 +352,18 @@ def bands_checks(check, work):
           and os.path.getsize(png) > 0,
           "study_bands.py: the grid run, the seeds' mean, sd and range, adami left out, the figure: %s%s"
           % (out.stdout[-300:], out.stderr))
+    # Fig. 7 from a made-up series: N on the grid and two seeds of H, at 0 and 0.05 s.
+    series = os.path.join(work, "series.csv")
+    with open(series, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["case", "scheme", "angle_deg", "dp", "seed", "rock_stress", "time_s", "P1_R"])
+        for case, scheme, seed, rs, r in (("N45", "N", "", "none", 1.0), ("H45_r1", "H", "1", "skin", 0.6),
+                                          ("H45_r2", "H", "2", "skin", 0.8)):
+            w.writerows([[case, scheme, "45", "0.05", seed, rs, t, r * t] for t in (0, 0.05)])
+    png7 = os.path.join(work, "bands7.png")
+    out = subprocess.run([sys.executable, tool, path, "--measures", "P1w_R", "--out", png, "--series", series,
+                          "--angles", "45", "--out7", png7], capture_output=True, text=True, env=env)
+    check(out.returncode == 0 and os.path.getsize(png7) > 0, "study_bands.py --series: Fig. 7 written: %s" % out.stderr)
     out = subprocess.run([sys.executable, tool, path, "--measures", "P9_R", "--out", png], capture_output=True,
                          text=True, env=env)
     check(out.returncode == 1 and out.stderr.strip().count("\n") == 0 and "bands.csv: line 1" in out.stderr
