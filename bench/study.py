@@ -18,8 +18,9 @@ With --slurm the sweep is submitted as a job array instead (talus sweep --slurm 
 run bench/study.py again without --slurm once the jobs are done to draw the figures (the sweep
 then finds every case finished). Wall times per case on one thread of the 2-core development
 machine, beside another campaign (docs/study.md, "Cost"): dp 0.1, 184-360 s; dp 0.05,
-650-3,250 s. The whole study at dp 0.05 is about 16 core-hours; --fine about 16x a dp 0.05
-case each (4x the particles, 2x the steps), some 4 core-hours per case; not run yet.
+650-3,250 s. The whole study at dp 0.05 is about 16 core-hours. --fine: H45_r1 (314,769
+particles, 33,353 steps) took 6,819 s on 2 threads with the machine to itself, so the 7 cases
+are about 13 h here.
 """
 import argparse
 import os
