@@ -27,7 +27,8 @@ and one row per ensemble, the runs of one scheme, angle, dp and placement (the s
 tools/study_cases.py --seeds; a grid run is an ensemble of one) and coupling, to FILE's
 study_ensemble.csv:
 
-  scheme, angle_deg, dp, placement, rock_stress, n, members, then per measure of ENSEMBLE_MEASURES its
+  scheme, angle_deg, dp, placement, rock_stress, n, members, then per measure of
+  talus_tools.ensemble.STUDY_MEASURES its
   _mean, _sd (sample standard deviation, 0 for one run), _min and _max (talus_tools.ensemble)
 
 With --series, FILE2 gets the material probes' time series of every finished case, one row per
@@ -57,10 +58,6 @@ from talus_tools import study_list
 COST = ["particles", "steps", "threads", "wall_s"]
 HEADER = ["case", "scheme", "angle_deg", "dp", "seed", "placement", "rock_stress", "time_s"] + list(sm.COLUMNS) + \
          ["P1_R", "P2_R"] + COST
-# The measures an ensemble reduces to a mean and a spread.
-ENSEMBLE_KEYS = ("scheme", "angle_deg", "dp", "placement", "rock_stress")
-ENSEMBLE_MEASURES = ("P1w_R", "P2w_R", "runout_m", "front_advance_m", "displaced_area_m2", "slip_depth_m",
-                     "P1_R", "P2_R")
 
 
 def fail(msg):
@@ -180,14 +177,8 @@ def main():
         print("%-7s %6g %8.4f %8.4f %5d %8.4f %8.4f %5d %8.3f %8.3f %9.2f %7.3f" % (
             c, v["time_s"], v["P1w_R"], p1r, v["P1w_n"], v["P2w_R"], p2r, v["P2w_n"], v["runout_m"],
             v["front_advance_m"], v["displaced_area_m2"], v["slip_depth_m"]))
-    groups = ensemble.reduce([dict(zip(HEADER, r)) for r in rows], ENSEMBLE_KEYS, ENSEMBLE_MEASURES)
     out_e = os.path.join(os.path.dirname(os.path.abspath(out)), "study_ensemble.csv")
-    with open(out_e, "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(ensemble.columns(ENSEMBLE_KEYS, ENSEMBLE_MEASURES))
-        for g in groups:
-            w.writerow([g[k] if isinstance(g[k], str) else fmt(g[k])
-                        for k in ensemble.columns(ENSEMBLE_KEYS, ENSEMBLE_MEASURES)])
+    groups = ensemble.write_study_table([dict(zip(HEADER, r)) for r in rows], out_e, fmt)
     print("%-3s %6s %6s %-7s %3s %18s %18s %16s" % ("", "angle", "dp", "layout", "n", "P1w_R mean +- sd",
                                                     "P2w_R mean +- sd", "area mean +- sd"))
     for g in groups:

@@ -18,7 +18,7 @@
   bands        tools/study_bands.py on made-up rows: the grid run and the random placements'
                mean, sd and range per angle, another coupling's rows left out, the figure
                written, Fig. 7 from a made-up series, and a missing column as one line naming
-               the file
+               the file; tools/study_ensemble.py reducing three seeds, and refusing a run twice
   errors       a missing folder, a malformed run.json, a CSV that is not a probe file, or a missing
                or malformed study_cases.csv raise ReadError with one line naming the file
 
@@ -364,6 +364,26 @@ def bands_checks(check, work):
     out = subprocess.run([sys.executable, tool, path, "--measures", "P1w_R", "--out", png, "--series", series,
                           "--angles", "45", "--out7", png7], capture_output=True, text=True, env=env)
     check(out.returncode == 0 and os.path.getsize(png7) > 0, "study_bands.py --series: Fig. 7 written: %s" % out.stderr)
+    # tools/study_ensemble.py: the same rows reduced again, every measure of the study's list.
+    full = os.path.join(work, "measures_full.csv")
+    from talus_tools import ensemble as ens
+    with open(full, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=["case", "scheme", "angle_deg", "dp", "seed", "placement", "rock_stress"]
+                           + list(ens.STUDY_MEASURES))
+        w.writeheader()
+        for k, v in enumerate((2.0, 2.2, 2.6)):
+            w.writerow(dict(case="H45_r%d" % (k + 1), scheme="H", angle_deg="45", dp="0.05", seed=str(k + 1),
+                            placement="random", rock_stress="skin", **{m: v for m in ens.STUDY_MEASURES}))
+    etool = os.path.join(os.path.dirname(XML_CASES), "tools", "study_ensemble.py")
+    ens_out = os.path.join(work, "ens.csv")
+    out = subprocess.run([sys.executable, etool, full, "--out", ens_out], capture_output=True, text=True, env=env)
+    g = list(csv.DictReader(open(ens_out))) if out.returncode == 0 else []
+    check(len(g) == 1 and g[0]["n"] == "3" and g[0]["members"] == "H45_r1 H45_r2 H45_r3"
+          and abs(float(g[0]["slip_depth_m_mean"]) - 6.8 / 3) < 1e-5 and abs(float(g[0]["P1w_R_sd"]) - 0.305505) < 1e-6,
+          "study_ensemble.py: three seeds reduced to n, members, mean and sd: %s %s" % (g, out.stderr))
+    out = subprocess.run([sys.executable, etool, full, full, "--out", ens_out], capture_output=True, text=True, env=env)
+    check(out.returncode == 1 and "twice" in out.stderr and out.stderr.strip().count("\n") == 0,
+          "study_ensemble.py: a run in the tables twice is one line: %s" % out.stderr.strip())
     out = subprocess.run([sys.executable, tool, path, "--measures", "P9_R", "--out", png], capture_output=True,
                          text=True, env=env)
     check(out.returncode == 1 and out.stderr.strip().count("\n") == 0 and "bands.csv: line 1" in out.stderr

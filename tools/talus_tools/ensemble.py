@@ -16,6 +16,11 @@ import numpy as np
 
 # The statistics written per measure, in this order: NAME_mean, NAME_sd, NAME_min, NAME_max.
 STATS = ("mean", "sd", "min", "max")
+# The slope study's ensembles (study_ensemble.csv): the runs of one scheme, angle, dp,
+# placement and coupling, and the measures each is reduced to.
+STUDY_KEYS = ("scheme", "angle_deg", "dp", "placement", "rock_stress")
+STUDY_MEASURES = ("P1w_R", "P2w_R", "runout_m", "front_advance_m", "displaced_area_m2", "slip_depth_m",
+                  "P1_R", "P2_R")
 
 
 def placement(seed):
@@ -60,3 +65,17 @@ def reduce(rows, keys, measures):
 def columns(keys, measures):
     """The header of a table of reduce()'s groups."""
     return list(keys) + ["n", "members"] + ["%s_%s" % (m, s) for m in measures for s in STATS]
+
+
+def write_study_table(rows, path, fmt):
+    """Writes the study's ensembles of rows (dicts of a measures table) to path as CSV, the
+    numbers through fmt; returns the groups."""
+    import csv
+    groups = reduce(rows, STUDY_KEYS, STUDY_MEASURES)
+    cols = columns(STUDY_KEYS, STUDY_MEASURES)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(cols)
+        for g in groups:
+            w.writerow([g[k] if isinstance(g[k], str) else fmt(g[k]) for k in cols])
+    return groups
