@@ -37,7 +37,7 @@ def main():
             fail(f"{r.get('case', '')} at dp {r['dp']} ({r.get('rock_stress', '')}) is in the tables twice")
         seen.add(key)
     try:
-        groups = ensemble.write_study_table(rows, a.out, lambda v: "%d" % v if isinstance(v, int) else "%.6g" % v)
+        groups = ensemble.write_study_table(rows, a.out)
     except OSError as e:
         fail(f"{a.out}: {e.strerror}")
     for g in groups:

@@ -178,7 +178,7 @@ def main():
             c, v["time_s"], v["P1w_R"], p1r, v["P1w_n"], v["P2w_R"], p2r, v["P2w_n"], v["runout_m"],
             v["front_advance_m"], v["displaced_area_m2"], v["slip_depth_m"]))
     out_e = os.path.join(os.path.dirname(os.path.abspath(out)), "study_ensemble.csv")
-    groups = ensemble.write_study_table([dict(zip(HEADER, r)) for r in rows], out_e, fmt)
+    groups = ensemble.write_study_table([dict(zip(HEADER, r)) for r in rows], out_e)
     print("%-3s %6s %6s %-7s %3s %18s %18s %16s" % ("", "angle", "dp", "layout", "n", "P1w_R mean +- sd",
                                                     "P2w_R mean +- sd", "area mean +- sd"))
     for g in groups:

@@ -67,9 +67,12 @@ def columns(keys, measures):
     return list(keys) + ["n", "members"] + ["%s_%s" % (m, s) for m in measures for s in STATS]
 
 
-def write_study_table(rows, path, fmt):
-    """Writes the study's ensembles of rows (dicts of a measures table) to path as CSV, the
-    numbers through fmt; returns the groups."""
+def write_study_table(rows, path):
+    """Writes the study's ensembles of rows (dicts of a measures table) to path as CSV (counts
+    as integers, the statistics to 6 significant digits, as the measures table has them);
+    returns the groups."""
+    def fmt(v):
+        return "%d" % v if isinstance(v, int) else "%.6g" % v
     import csv
     groups = reduce(rows, STUDY_KEYS, STUDY_MEASURES)
     cols = columns(STUDY_KEYS, STUDY_MEASURES)
