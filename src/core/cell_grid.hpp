@@ -88,12 +88,76 @@ class CellGrid {
     fill_ = start_;
     for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_id_[i]]++] = static_cast<std::uint32_t>(i);
     set.permute(order_);
+    kind1_before_.clear();
+  }
+
+  // Reorders `set` by cell and, within each cell, by a two-valued kind (kind[i] is 0 or 1; the
+  // order within a kind is kept): each cell then holds its kind-0 particles, then its kind-1
+  // ones, and for_each_cell_range visits one kind alone. for_each_range still visits both.
+  void sort(ParticleSet<D>& set, const std::vector<std::uint8_t>& kind) {
+    const std::size_t n = set.size();
+    const std::size_t cells = num_cells();
+    const auto& pos = set.pos();
+    cell_id_.resize(n);
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (std::size_t i = 0; i < n; ++i) cell_id_[i] = 2 * cell_of(pos[i]) + (kind[i] ? 1u : 0u);
+    // A counting sort over 2 x cells buckets, (cell, kind) in that order.
+    fill_.assign(2 * cells + 1, 0u);
+    for (std::size_t i = 0; i < n; ++i) ++fill_[cell_id_[i] + 1];
+    for (std::size_t c = 1; c < fill_.size(); ++c) fill_[c] += fill_[c - 1];
+    kind1_before_.resize(cells + 1);
+    kind1_before_[0] = 0;
+    for (std::size_t c = 0; c < cells; ++c) {
+      start_[c] = fill_[2 * c];
+      kind1_before_[c + 1] = kind1_before_[c] + (fill_[2 * c + 2] - fill_[2 * c + 1]);
+    }
+    start_[cells] = fill_[2 * cells];
+    order_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_id_[i]]++] = static_cast<std::uint32_t>(i);
+    set.permute(order_);
   }
 
   // Calls f(begin, end) for each contiguous index range of particles in the cells around x
   // (one range per row of cells). Every particle within the search radius of x is in them.
   template <class F>
   void for_each_range(const Vec<D>& x, F&& f) const {
+    for_each_row(x, [&](std::size_t row, int x0, int x1) {
+      const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
+      if (b < e) f(b, e);
+    });
+  }
+
+  // After sort(set, kind): calls f(begin, end) for the particles of one kind in the cells
+  // around x, in the order for_each_range visits them. Every particle of that kind within the
+  // search radius of x is in them. A row whose cells hold no kind-1 particle is one range of
+  // kind 0 (and none of kind 1), as in for_each_range; a row with both kinds gives one range
+  // per cell.
+  template <class F>
+  void for_each_cell_range(const Vec<D>& x, int kind, F&& f) const {
+    for_each_row(x, [&](std::size_t row, int x0, int x1) {
+      const std::size_t c0 = row + x0, c1 = row + x1 + 1;
+      if (kind1_before_[c1] == kind1_before_[c0]) {
+        if (kind == 0 && start_[c0] < start_[c1]) f(start_[c0], start_[c1]);
+        return;
+      }
+      for (std::size_t c = c0; c < c1; ++c) {
+        // The cell's kind-1 particles are its last (kind1_before_[c + 1] - kind1_before_[c]).
+        const std::uint32_t split = start_[c + 1] - (kind1_before_[c + 1] - kind1_before_[c]);
+        const std::uint32_t b = kind ? split : start_[c], e = kind ? start_[c + 1] : split;
+        if (b < e) f(b, e);
+      }
+    });
+  }
+
+  // Whether the last sort ordered each cell by kind (for_each_cell_range may be called).
+  bool sorted_by_kind() const { return !kind1_before_.empty(); }
+
+ private:
+  // Calls f(row, x0, x1) for each run of cells x0..x1 (row: the index of the row's first cell)
+  // of the stencil around x: one run per row, and a second one where the row wraps across a
+  // periodic seam.
+  template <class F>
+  void for_each_row(const Vec<D>& x, F&& f) const {
     int c[D];
     for (int d = 0; d < D; ++d) c[d] = coord(x[d], d);
     const int s = span_;
@@ -111,12 +175,8 @@ class CellGrid {
     x0 = std::max(x0, 0);
     x1 = std::min(x1, n_[0] - 1);
     auto row_ranges = [&](std::size_t row) {
-      const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-      if (b < e) f(b, e);
-      if (w0 <= w1) {
-        const std::uint32_t wb = start_[row + w0], we = start_[row + w1 + 1];
-        if (wb < we) f(wb, we);
-      }
+      f(row, x0, x1);
+      if (w0 <= w1) f(row, w0, w1);
     };
     if constexpr (D == 2) {
       for (int y = std::max(c[1] - s, 0); y <= std::min(c[1] + s, n_[1] - 1); ++y)
@@ -128,7 +188,6 @@ class CellGrid {
     }
   }
 
- private:
   Vec<D> lo_ = Vec<D>::Zero();
   double cell_ = 1;
   std::array<double, D> inv_cell_{};
@@ -136,6 +195,9 @@ class CellGrid {
   int span_ = 1;
   std::array<int, D> n_{};
   std::vector<std::uint32_t> start_, fill_, cell_id_, order_;
+  // After sort(set, kind): the number of kind-1 particles in the cells before each cell (empty
+  // after sort(set)).
+  std::vector<std::uint32_t> kind1_before_;
 };
 
 }  // namespace talus

@@ -54,8 +54,9 @@ void Simulation<D>::setup(bool fresh) {
   for (auto& m : modules) m->setup(*this, fresh);
 }
 
-// Canonical order: by id first, so that the stable sort by cell gives (cell, id) whatever the
-// order before; a resumed run then holds its solids in the same order as the uninterrupted one.
+// Canonical order: by id first, so that the stable sort by cell gives (cell, kind, id) whatever
+// the order before; a resumed run then holds its solids in the same order as the uninterrupted
+// one.
 template <int D>
 void Simulation<D>::sort_solids() {
   if (solids_move()) {
@@ -65,7 +66,12 @@ void Simulation<D>::sort_solids() {
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
     solids.permute(order);
   }
-  solid_grid.sort(solids);
+  // Within each cell the fixed walls come first, then the rocks, so that a continuum module
+  // loops over each pair type alone (CellGrid::for_each_cell_range).
+  solid_kind_.resize(solids.size());
+  for (std::size_t j = 0; j < solids.size(); ++j)
+    solid_kind_[j] = solid_body[j] >= 0 ? kRockSolid : kWallSolid;
+  solid_grid.sort(solids, solid_kind_);
   solid_drift_ = 0;
   solid_sorted_ = true;
 }

@@ -59,6 +59,9 @@ class Simulation {
 
   // --- solid particles, with the values continuum modules extrapolate onto them ---
   ParticleSet<D> solids{"solid"};
+  // The solids by cell and, within a cell, by kind: solid_grid.for_each_cell_range(x, kind, f)
+  // visits the fixed walls (kWallSolid) or the rocks' particles (kRockSolid) alone.
+  static constexpr int kWallSolid = 0, kRockSolid = 1;
   CellGrid<D> solid_grid;
   std::vector<Sym3>& solid_stress;     // stress seen by continuum neighbours (tension +)
   std::vector<Vec<D>>& solid_vel_ext;  // velocity seen by continuum neighbours (no-slip)
@@ -101,7 +104,8 @@ class Simulation {
   void setup(bool fresh);
   // Moving solids: `d` bounds how far any solid particle moved since the last call. The grid
   // of the solids has a skin of 0.2 h when bodies exist and is re-sorted, in a canonical order
-  // (by cell, then id), before the force evaluation in which some solid may have moved the skin.
+  // (by cell, kind, then id), before the force evaluation in which some solid may have moved the
+  // skin.
   void solids_moved(double d) { solid_drift_ += d; }
   // The next force evaluation re-sorts the solids (the driver calls it at every snapshot, as
   // Module::reset_neighbours, so that a resumed run sorts at the same steps).
@@ -138,6 +142,7 @@ class Simulation {
   void check_finite() const;
   double solid_skin_ = 0, solid_drift_ = 0;
   bool solid_sorted_ = false;
+  std::vector<std::uint8_t> solid_kind_;  // sort_solids' key: kWallSolid or kRockSolid
 };
 
 }  // namespace talus

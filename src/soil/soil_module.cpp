@@ -93,7 +93,6 @@ void SoilModule<D>::setup(Simulation<D>& sim, bool fresh) {
     set_geostatic_stress(sim);
   }
   grid_.setup(sim.lo, sim.hi, sim.h, sim.periodic);
-  set_barrier_radii(sim);
   if (p_.rock_skin) {
     std::uint32_t nid = 0;
     for (std::uint32_t id : sim.solids.id()) nid = std::max(nid, id + 1);
@@ -130,15 +129,6 @@ void SoilModule<D>::restore_state(Simulation<D>&, const typename Module<D>::Fiel
     for (std::size_t k = 0; k < to->size(); ++k) std::copy(&v[6 * k], &v[6 * k] + 6, (*to)[k].c.begin());
   }
   skin_ready_ = need("ready", 1, 1)[0] != 0;
-}
-
-template <int D>
-void SoilModule<D>::set_barrier_radii(Simulation<D>& sim) {
-  barrier_r0_ = sim.solids.template find<double>("soil_barrier_r0");
-  if (!barrier_r0_) barrier_r0_ = &sim.solids.template add<double>("soil_barrier_r0", false);
-  const double r0 = soil::rock_barrier(sim.dp, sim.h, cp_).r0;
-  const std::int32_t* body_of = sim.solid_body.data();
-  for (std::size_t j = 0; j < sim.solids.size(); ++j) (*barrier_r0_)[j] = body_of[j] >= 0 ? r0 : 0.0;
 }
 
 template <int D>
@@ -260,7 +250,8 @@ void SoilModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, const
                            : freeslip_wall_velocity<D>(vs[w], vs_avg, normal[w]);
       if (skin_rate_w) {
         // The particles of its own body complete the support; moving rigidly, they add its spin.
-        sim.solid_grid.for_each_range(xs[w], [&](std::uint32_t b0, std::uint32_t e0) {
+        const int rock = Simulation<D>::kRockSolid;
+        sim.solid_grid.for_each_cell_range(xs[w], rock, [&](std::uint32_t b0, std::uint32_t e0) {
           for (std::uint32_t k = b0; k < e0; ++k) {
             if (k == w || body_of[k] != body_of[w]) continue;
             const Vec<D> d = per.delta(xs[w], xs[k]);
@@ -497,7 +488,6 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   // removed from the diffused difference (Feng et al. 2021) so that a geostatic state is steady.
   const double gmag = sim.gravity.norm();
   const bool hg = hg_any_;
-  const double cfl = sim.constants.cfl;
   const double hg_nu = mix[0].hg_nu;
   const std::array<double, D * D>* Lg = gradv_.data();
   constexpr int S = 2 + D * D;  // per particle: drho, max |mu|, L (row-major)
@@ -509,8 +499,8 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
   const bool reactions = kF && sim.solid_force_needed;
   const std::size_t ns = s.size();
   // Rock particles also repel soil particles that come within their barrier radius
-  // (rock_barrier.hpp); a wall particle's radius is 0.
-  const double* barrier_r0 = barrier_r0_->data();
+  // (rock_barrier.hpp).
+  const bool rocks = sim.solids_move();
   const soil::RockBarrier barrier = soil::rock_barrier(sim.dp, h, cp_);
   if (reactions) wall_f_t_.prepare(nt);
   if (hg) hgm_t_.prepare(nt);
@@ -663,68 +653,77 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
             Df[j] = sym_axpy(Df[j], -w * voli, psi);
           }
         }
-        // Walls: pair terms with the extrapolated stress; their density and mass are the soil's.
-        sim.solid_grid.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
-          for (std::uint32_t j = b; j < e; ++j) {
-            const Vec<D> dx = per.delta(xi, xs[j]);
-            const double r2 = dx.squaredNorm();
-            if (r2 >= r2max) continue;
-            const double r = std::sqrt(r2);
-            const double F = kernel.F(r);
-            const Vec<D> gW = F * dx;
-            // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
-            const Vec<D> dv = vi - vext_s[j];
-            const double vdx = dv.dot(dx);
-            const double mu = monaghan_mu(h, vdx, r2, eta2);
-            if constexpr (kV) {
-              visc_i = std::max(visc_i, std::abs(mu));
-              for (int a = 0; a < D; ++a)
-                for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
-              if (hg)
+        // Solids: pair terms with the extrapolated stress; their density and mass are the
+        // soil's. The fixed walls' pairs, then the rocks' (kRock), which add the barrier.
+        auto solid_pairs = [&](auto rock_pairs) {
+          constexpr bool kRock = decltype(rock_pairs)::value;
+          const int kind = kRock ? Simulation<D>::kRockSolid : Simulation<D>::kWallSolid;
+          sim.solid_grid.for_each_cell_range(xi, kind, [&](std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t j = b; j < e; ++j) {
+              const Vec<D> dx = per.delta(xi, xs[j]);
+              const double r2 = dx.squaredNorm();
+              if (r2 >= r2max) continue;
+              const double r = std::sqrt(r2);
+              const double F = kernel.F(r);
+              const Vec<D> gW = F * dx;
+              // The wall's velocity as the soil sees it (prepare): no-slip or free-slip mirror.
+              const Vec<D> dv = vi - vext_s[j];
+              const double vdx = dv.dot(dx);
+              const double mu = monaghan_mu(h, vdx, r2, eta2);
+              if constexpr (kV) {
+                visc_i = std::max(visc_i, std::abs(mu));
                 for (int a = 0; a < D; ++a)
-                  for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
-              dri += m_wi * (vi - vs[j]).dot(gW);
+                  for (int bb = 0; bb < D; ++bb) Li[a * D + bb] -= vol_w * dv[a] * gW[bb];
+                if (hg)
+                  for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b) Mhg[a * D + b] -= vol_w * F * dx[a] * dx[b];
+                dri += m_wi * (vi - vs[j]).dot(gW);
+              }
+              if constexpr (!kF) continue;
+              const double inv_rr = 1.0 / (rhoi * rho_wi);
+              Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
+              if (art_on && tensile[i]) {
+                const double fn = art_f_(r);
+                for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
+              }
+              const double pi_ij = kMulti ? monaghan_pi(vdx, mu, mix_i[lm[i]].minus_alpha_cp, mix_i[lm[i]].beta,
+                                                        rhoi, rho_wi)
+                                          : monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
+              Vec<D> fw;
+              if (!corr) {
+                Sym3 T = sym_axpy(si, 1.0, stress_s[j]);
+                for (int c = 0; c < 6; ++c) T.c[c] = T.c[c] * inv_rr + Rw.c[c];
+                fw = m_wi * (contract<D>(T, gW) - pi_ij * gW);
+              } else {
+                // Bonet & Lok, as for soil pairs.
+                Vec<D> gi, gw;
+                corrected<D>(corr_[i], gW, gi);
+                corrected<D>(corr_s_[j], gW, gw);
+                fw = m_wi * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
+                            contract<D>(Rw, gW) - pi_ij * gW);
+              }
+              if (hg) {
+                // The wall moves as the soil sees it (vext); its gradient is taken as i's.
+                double e[D];
+                soil::hourglass_residual<D>(dv.data(), Lg[i].data(), Lg[i].data(), dx.data(), e);
+                const double q =
+                    soil::hourglass_pair_factor(kMulti ? mix_i[lm[i]].hg_nu : hg_nu, rhoi, rho_wi, F, r2, eta2);
+                for (int a = 0; a < D; ++a) fw[a] += m_wi * q * e[a];
+              }
+              if constexpr (kRock) {
+                if (r < barrier.r0 && r > 0) {
+                  const Vec<D> nrm = dx / r;
+                  fw += soil::barrier_acceleration(barrier, r, (vi - vs[j]).dot(nrm)) * nrm;
+                }
+              }
+              ai += fw;
+              // Action = reaction: the solid particle gets minus the force it exerts on i.
+              if (reactions) wall_f_t_.per_thread[t][j] -= mi * fw;
             }
-            if constexpr (!kF) continue;
-            const double inv_rr = 1.0 / (rhoi * rho_wi);
-            Sym3 Rw;  // the wall's artificial stress term, R_i mirrored: 2 f^n R_i
-            if (art_on && tensile[i]) {
-              const double fn = art_f_(r);
-              for (int c = 0; c < 6; ++c) Rw.c[c] = 2.0 * fn * Ri.c[c];
-            }
-            const double pi_ij = kMulti ? monaghan_pi(vdx, mu, mix_i[lm[i]].minus_alpha_cp, mix_i[lm[i]].beta,
-                                                      rhoi, rho_wi)
-                                        : monaghan_pi(vdx, mu, minus_alpha_cp, beta, rhoi, rho_w);
-            Vec<D> fw;
-            if (!corr) {
-              Sym3 T = sym_axpy(si, 1.0, stress_s[j]);
-              for (int c = 0; c < 6; ++c) T.c[c] = T.c[c] * inv_rr + Rw.c[c];
-              fw = m_wi * (contract<D>(T, gW) - pi_ij * gW);
-            } else {
-              // Bonet & Lok, as for soil pairs.
-              Vec<D> gi, gw;
-              corrected<D>(corr_[i], gW, gi);
-              corrected<D>(corr_s_[j], gW, gw);
-              fw = m_wi * ((contract<D>(si, gi) + contract<D>(stress_s[j], gw)) * inv_rr +
-                          contract<D>(Rw, gW) - pi_ij * gW);
-            }
-            if (hg) {
-              // The wall moves as the soil sees it (vext); its gradient is taken as i's.
-              double e[D];
-              soil::hourglass_residual<D>(dv.data(), Lg[i].data(), Lg[i].data(), dx.data(), e);
-              const double q =
-                  soil::hourglass_pair_factor(kMulti ? mix_i[lm[i]].hg_nu : hg_nu, rhoi, rho_wi, F, r2, eta2);
-              for (int a = 0; a < D; ++a) fw[a] += m_wi * q * e[a];
-            }
-            if (r < barrier_r0[j] && r > 0) {
-              const Vec<D> nrm = dx / r;
-              fw += soil::barrier_acceleration(barrier, r, (vi - vs[j]).dot(nrm)) * nrm;
-            }
-            ai += fw;
-            // Action = reaction: the solid particle gets minus the force it exerts on i.
-            if (reactions) wall_f_t_.per_thread[t][j] -= mi * fw;
-          }
-        });
+          });
+        };
+        solid_pairs(std::false_type{});
+        if (rocks) solid_pairs(std::true_type{});
         if constexpr (kF) A[i] += ai;
         if constexpr (kV) {
           double* Si = &Sc[S * i];
@@ -738,8 +737,26 @@ void SoilModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per
       });
 
   if (reactions) wall_f_t_.add_to(sim.solid_force, nt);
+  finish_rates<kPass>(sim, nt);
+}
 
-  // Sum the thread arrays, then the stress rate and the stable dt per particle.
+// The per-thread sums of the pair loop, per particle: the acceleration (with gravity and
+// damping), and in a pass with kV the density rate, the velocity gradient, the stress rate of
+// the particle's model and its stable dt.
+template <int D>
+template <typename SoilModule<D>::Pass kPass>
+void SoilModule<D>::finish_rates(const Simulation<D>& sim, int nt) {
+  constexpr bool kV = kPass != Pass::Force, kF = kPass != Pass::Velocity;
+  constexpr int S = 2 + D * D;  // per particle: drho, max |mu|, L (row-major)
+  const std::size_t n = g_.size();
+  const std::size_t nm = mats_.size();
+  const Vec<D>* v = g_.vel().data();
+  const Sym3* sig = stress_.data();
+  const std::uint8_t* lm = lmat_.data();
+  const bool diffuse = p_.stress_diffusion > 0;
+  const bool hg = hg_any_;
+  const double h = sim.h;
+  const double cfl = sim.constants.cfl;
   const Vec<D> gravity = sim.gravity;
   // Bui & Fukagawa's damping force -c_d v, per material while its damping lasts.
   std::vector<double> c_d(nm);

@@ -83,13 +83,6 @@ class SoilModule final : public Module<D> {
   const std::vector<Material>& materials() const { return mats_; }
 
  private:
-  // The barrier radius of every solid particle (soil/rock_barrier.hpp): r0 for a rock
-  // particle, 0 for a wall particle, which the barrier then never reaches. A column of
-  // sim.solids ("soil_barrier_r0", not state), so it follows the solids' reordering; the wall
-  // pair term reads it per partner instead of branching on what the partner is.
-  void set_barrier_radii(Simulation<D>& sim);
-  std::vector<double>* barrier_r0_ = nullptr;
-
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
   template <bool kStress, class K, class P>
   void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
@@ -100,6 +93,10 @@ class SoilModule final : public Module<D> {
   // coefficients (pair_mix_); without it the loop reads the one material's constants.
   template <Pass kPass, bool kMulti, class K, class P>
   void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
+  // After the pair loop of rates_with: its per-thread sums (nt threads) per particle, and from
+  // them the accelerations and, with the velocity-driven rates, the stress rate and the dt.
+  template <Pass kPass>
+  void finish_rates(const Simulation<D>& sim, int nt);
   template <Pass kPass, class K, class P>
   void rates_pass(Simulation<D>& sim, const K& kernel, const P& per) {
     if (multi_)

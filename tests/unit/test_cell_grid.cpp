@@ -1,10 +1,12 @@
 // Neighbour search: the cell grid finds exactly the brute-force pairs, before and after the set
-// is reordered, and keeps every column aligned through the reordering.
+// is reordered, keeps every column aligned through the reordering, and, sorted by kind, visits
+// each kind alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "core/cell_grid.hpp"
 
@@ -105,4 +107,89 @@ TEST(CellGrid, SkinCoversDisplacedParticles) {
     x = x.cwiseMax(0.0).cwiseMin(1.0);
   }
   EXPECT_EQ(grid_pairs<2>(s, g, r), brute_pairs<2>(s, r));
+}
+
+namespace {
+
+// Sorted by cell and kind: each kind's pairs through for_each_cell_range are exactly the brute
+// force pairs with a partner of that kind; for_each_range still finds all pairs; within a cell
+// kind 0 precedes kind 1 and each kind keeps its order; and the kind ranges visit their
+// particles in the order for_each_range visits them (so a loop split by kind sums in that
+// order when only one kind is present).
+template <int D>
+void check_kind_split(int split, double kind1_fraction, const Periodic& per = Periodic{}) {
+  ParticleSet<D> s("test");
+  const double L = 1.0, r = 0.11;
+  fill_random<D>(s, D == 2 ? 2000 : 3000, L, 11);
+  std::mt19937 rng(13);
+  std::bernoulli_distribution is1(kind1_fraction);
+  std::vector<std::uint8_t> kind(s.size());
+  std::vector<std::uint8_t> kind_of_id(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) kind_of_id[i] = kind[i] = is1(rng) ? 1 : 0;
+  CellGrid<D> g;
+  g.setup(Vec<D>::Zero(), Vec<D>::Constant(L), r, split, per);
+  g.sort(s, kind);
+  ASSERT_TRUE(g.sorted_by_kind());
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s.rho()[i], 1000.0 + s.id()[i]);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const auto c0 = g.cell_of(s.pos()[i - 1]), c1 = g.cell_of(s.pos()[i]);
+    ASSERT_LE(c0, c1);
+    if (c0 == c1) {
+      const int k0 = kind_of_id[s.id()[i - 1]], k1 = kind_of_id[s.id()[i]];
+      ASSERT_LE(k0, k1);
+      if (k0 == k1) {
+        EXPECT_LT(s.id()[i - 1], s.id()[i]);
+      }
+    }
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> expected[2], found[2], all;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = 0; j < s.size(); ++j)
+      if (j != i && per.delta(s.pos()[i], s.pos()[j]).norm() < r)
+        expected[kind_of_id[s.id()[j]]].insert({s.id()[i], s.id()[j]});
+  ASSERT_GT(expected[0].size(), 100u);
+  if (kind1_fraction > 0) {
+    ASSERT_GT(expected[1].size(), 100u);
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    std::vector<std::uint32_t> order_all, order_kind[2];
+    g.for_each_range(s.pos()[i], [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        order_all.push_back(j);
+        if (j != i && per.delta(s.pos()[i], s.pos()[j]).norm() < r) all.insert({s.id()[i], s.id()[j]});
+      }
+    });
+    for (int k = 0; k < 2; ++k)
+      g.for_each_cell_range(s.pos()[i], k, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j) {
+          EXPECT_EQ(kind_of_id[s.id()[j]], k);
+          order_kind[k].push_back(j);
+          if (j != i && per.delta(s.pos()[i], s.pos()[j]).norm() < r) found[k].insert({s.id()[i], s.id()[j]});
+        }
+      });
+    // Each kind's visiting order is for_each_range's order with the other kind taken out.
+    for (int k = 0; k < 2; ++k) {
+      std::vector<std::uint32_t> sub;
+      for (std::uint32_t j : order_all)
+        if (kind_of_id[s.id()[j]] == k) sub.push_back(j);
+      ASSERT_EQ(order_kind[k], sub);
+    }
+  }
+  EXPECT_EQ(found[0], expected[0]);
+  EXPECT_EQ(found[1], expected[1]);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> both = expected[0];
+  both.insert(expected[1].begin(), expected[1].end());
+  EXPECT_EQ(all, both);
+}
+
+}  // namespace
+
+TEST(CellGrid, KindSplitFindsEachPairTypeAlone) {
+  check_kind_split<2>(1, 0.3);
+  check_kind_split<2>(2, 0.3);
+  check_kind_split<3>(2, 0.3);
+  // Sparse kind 1 (most rows hold none), all kind 0, and a domain periodic along x.
+  check_kind_split<2>(2, 0.01);
+  check_kind_split<2>(2, 0.0);
+  check_kind_split<2>(2, 0.3, Periodic::along_x(0.0, 1.0));
 }
