@@ -85,8 +85,11 @@ def main():
     for g in v:
         n_at = "" if g["n_dp"] == g["dp"] else f" (N at dp {g['n_dp']:g})"
         sd_at = "" if g["spread_dp"] in (None, g["dp"]) else f" (dp {g['spread_dp']:g})"
+        # Against N in per cent; where N's value is 0 (nothing slid on a standing slope) there is
+        # no ratio to give.
+        against = f"{100 * g['effect'] / g['n_value']:+.0f} %" if g["n_value"] != 0 else "–"
         print(f"| {g['scheme']} | {g['angle_deg']} | {g['rock_stress']} | {g['dp']:g} | {g['n']} | "
-              f"{g['effect']:+.3f} | {100 * g['effect'] / g['n_value']:+.0f} %{n_at} | {fmt(g['spread'])}{sd_at} | "
+              f"{g['effect']:+.3f} | {against}{n_at} | {fmt(g['spread'])}{sd_at} | "
               f"{fmt(g['error'])} | {g['verdict']} |")
     if a.out:
         cols = ["scheme", "angle_deg", "rock_stress", "dp", "n", "effect", "n_value", "n_dp", "spread", "spread_dp",

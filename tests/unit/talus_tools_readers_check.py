@@ -298,6 +298,18 @@ def convergence_checks(check, work):
     check(out.returncode == 0 and "| H45_r1 (skin) | 1.800 | 2.400 | 2.600 | 0.100 (4 %) | Richardson, p = 1.58 |"
           in out.stdout and "| H | 45 | skin | 0.025 | 2 | -0.450 | -15 % | 0.071 | 0.100 | resolved |" in out.stdout,
           "study_convergence.py: the tables of the made-up rows")
+    # A standing slope: N slides no area, so the effect has no ratio against N ("–").
+    zero = os.path.join(work, "conv_zero.csv")
+    with open(zero, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=["scheme", "angle_deg", "dp", "seed", "rock_stress", "displaced_area_m2"])
+        w.writeheader()
+        for dp in (0.1, 0.05):
+            w.writerow(dict(scheme="N", angle_deg="25", dp=dp, seed="", rock_stress="none", displaced_area_m2=0))
+            w.writerow(dict(scheme="H", angle_deg="25", dp=dp, seed="", rock_stress="skin", displaced_area_m2=0.5))
+    out = subprocess.run([sys.executable, tool, zero, "--measures", "displaced_area_m2", "--effect",
+                          "displaced_area_m2"], capture_output=True, text=True, env=env)
+    check(out.returncode == 0 and "| H | 25 | skin | 0.05 | 1 | +0.500 | – |" in out.stdout,
+          "study_convergence.py: an N value of 0 gives no ratio, not a crash: %s" % (out.stderr.strip()[-200:]))
     bad = os.path.join(work, "conv_bad.csv")
     open(bad, "w").write("scheme,angle_deg,dp,P1w_R\nN,45,0.1,x\n")
     out = subprocess.run([sys.executable, tool, bad, "--measures", "P1w_R"], capture_output=True, text=True, env=env)

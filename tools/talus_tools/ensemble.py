@@ -8,8 +8,9 @@ and a spread per measure.
 The spread is the sample standard deviation (n - 1 in the denominator): with the 5 seeds per
 failing angle and 3 per stable one that the study runs it estimates the scatter of one
 placement about the ensemble's mean; the range (min, max) is given beside it. A group of one
-run has spread 0 and says so by its n. numpy only.
+run has spread 0 and says so by its n. numpy and csv only.
 """
+import csv
 import math
 
 import numpy as np
@@ -73,7 +74,6 @@ def write_study_table(rows, path):
     returns the groups."""
     def fmt(v):
         return "%d" % v if isinstance(v, int) else "%.6g" % v
-    import csv
     groups = reduce(rows, STUDY_KEYS, STUDY_MEASURES)
     cols = columns(STUDY_KEYS, STUDY_MEASURES)
     with open(path, "w", newline="") as f:
