@@ -62,6 +62,7 @@ void WcsphModule<D>::setup(Simulation<D>& sim, bool fresh) {
     p_.c0 = p_.coefsound * std::sqrt(gmag * hswl);
   }
   eos_ = TaitEos{p_.rho0, p_.c0, p_.gamma};
+  dkd_ = sim.exec.integrator == "dkd";
 
   if (fresh && p_.hydrostatic_init && gmag > 0 && !x.empty()) {
     // Hydrostatic initial density below the highest fluid particle (+ dp/2 to the surface).
@@ -163,15 +164,32 @@ void WcsphModule<D>::extrapolate_walls(Simulation<D>& sim, const K& kernel, cons
 }
 
 template <int D>
-void WcsphModule<D>::rates(Simulation<D>& sim) {
+template <typename WcsphModule<D>::Pass kPass>
+void WcsphModule<D>::rates_pass(Simulation<D>& sim) {
   with_kernel<D>(sim.constants.kernel, sim.h, [&](const auto& k) {
-    with_periodic(sim.periodic, [&](const auto& per) { rates_with(sim, k, per); });
+    with_periodic(sim.periodic, [&](const auto& per) { this->template rates_with<kPass>(sim, k, per); });
   });
 }
 
 template <int D>
-template <class K, class P>
+void WcsphModule<D>::rates(Simulation<D>& sim) {
+  if (dkd_)
+    rates_pass<Pass::Force>(sim);
+  else
+    rates_pass<Pass::All>(sim);
+}
+
+template <int D>
+void WcsphModule<D>::velocity_rates(Simulation<D>& sim) {
+  rates_pass<Pass::Velocity>(sim);
+}
+
+// kF: the momentum equation (pressure and viscosity) and the solids' reactions; kV: the
+// continuity equation with its diffusion term, and the viscous speed |mu| of the dt criterion.
+template <int D>
+template <typename WcsphModule<D>::Pass kPass, class K, class P>
 void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& per) {
+  constexpr bool kV = kPass != Pass::Force, kF = kPass != Pass::Velocity;
   const std::size_t n = g_.size();
   const Vec<D>* x = g_.pos().data();
   const Vec<D>* v = g_.vel().data();
@@ -209,25 +227,25 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
   // Each fluid pair once (core/pair_loop.hpp): the momentum and continuity terms are
   // antisymmetric in i, j up to the masses, so the pair's reaction goes to j.
   const int nt = omp_get_max_threads();
-  acc_t_.prepare(nt);
-  sca_t_.prepare(nt);
-  const bool reactions = sim.solid_force_needed;
+  if constexpr (kF) acc_t_.prepare(nt);
+  if constexpr (kV) sca_t_.prepare(nt);
+  const bool reactions = kF && sim.solid_force_needed;
   const std::size_t ns = sim.solids.size();
   if (reactions) wall_f_t_.prepare(nt);
   for_each_half_pair<D>(
       grid_.grid(), x, n, r2max, nt,
       [&](int t) {
-        acc_t_.zeroed(t, n, Vec<D>::Zero());
-        sca_t_.zeroed(t, 3 * n, 0.0);  // per particle: drho, ddt sum, max |mu|
+        if constexpr (kF) acc_t_.zeroed(t, n, Vec<D>::Zero());
+        if constexpr (kV) sca_t_.zeroed(t, 3 * n, 0.0);  // per particle: drho, ddt sum, max |mu|
         if (reactions) wall_f_t_.zeroed(t, ns, Vec<D>::Zero());
       },
       [&](int t, std::size_t i, const std::uint32_t* nb, const double* nb_r2, std::uint32_t cnt) {
-      std::vector<Vec<D>>& A = acc_t_.per_thread[t];
-      std::vector<double>& S = sca_t_.per_thread[t];
+      Vec<D>* A = kF ? acc_t_.per_thread[t].data() : nullptr;
+      double* S = kV ? sca_t_.per_thread[t].data() : nullptr;
       const Vec<D> xi = x[i], vi = v[i];
       const double rhoi = rho[i], mi = mass[i], prs_i = prs[i], vol_i = vol[i];
       Vec<D> ai = Vec<D>::Zero();
-      double dri = 0, ddti = 0, visc_i = S[3 * i + 2];
+      double dri = 0, ddti = 0, visc_i = kV ? S[3 * i + 2] : 0.0;
       for (std::uint32_t k = 0; k < cnt; ++k) {
         const std::uint32_t j = nb[k];
         const double r2 = nb_r2[k];
@@ -236,22 +254,26 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
         const double vdx = (vi - v[j]).dot(dx);
         const double rhoj = rho[j], mj = mass[j];
         const double mu = monaghan_mu(h, vdx, r2, eta2);
-        const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_c, beta, rhoi, rhoj);
-        const double amu = std::abs(mu);
-        visc_i = std::max(visc_i, amu);
-        const double fac = (prs_i + prs[j] + pi_ij) * F;
-        const Vec<D> fdx = fac * dx;
-        ai -= mj * fdx;
-        A[j] += mi * fdx;
-        const double vF = vdx * F;
-        dri += mj * vF;
-        double* Sj = &S[3 * j];
-        Sj[0] += mi * vF;
-        Sj[2] = std::max(Sj[2], amu);
-        if (ddt) {
-          const double psi = (rhoj - rhoi + kH.dot(dx)) * F;
-          ddti += psi * vol[j];
-          Sj[1] -= psi * vol_i;
+        if constexpr (kF) {
+          const double pi_ij = monaghan_pi(vdx, mu, minus_alpha_c, beta, rhoi, rhoj);
+          const double fac = (prs_i + prs[j] + pi_ij) * F;
+          const Vec<D> fdx = fac * dx;
+          ai -= mj * fdx;
+          A[j] += mi * fdx;
+        }
+        if constexpr (kV) {
+          const double amu = std::abs(mu);
+          visc_i = std::max(visc_i, amu);
+          const double vF = vdx * F;
+          dri += mj * vF;
+          double* Sj = &S[3 * j];
+          Sj[0] += mi * vF;
+          Sj[2] = std::max(Sj[2], amu);
+          if (ddt) {
+            const double psi = (rhoj - rhoi + kH.dot(dx)) * F;
+            ddti += psi * vol[j];
+            Sj[1] -= psi * vol_i;
+          }
         }
       }
 
@@ -263,27 +285,30 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
           const double F = kernel.F(std::sqrt(r2));
           const double rhoj = rho_s[j];
           const double mj = rhoj * vol_w;
-          const double pj = -stress_s[j].c[0];
           // Continuity with the wall's own velocity; viscosity with the extrapolated one.
-          const double vdx = (vi - vs[j]).dot(dx);
           double pi_ij = 0;
           if (noslip[mat_s[j]]) {
             const double vdx_ns = (vi - vext_s[j]).dot(dx);
             const double mu = monaghan_mu(h, vdx_ns, r2, eta2);
-            pi_ij = monaghan_pi(vdx_ns, mu, minus_alpha_w_c, beta, rhoi, rhoj);
-            visc_i = std::max(visc_i, std::abs(mu));
+            if constexpr (kF) pi_ij = monaghan_pi(vdx_ns, mu, minus_alpha_w_c, beta, rhoi, rhoj);
+            if constexpr (kV) visc_i = std::max(visc_i, std::abs(mu));
           }
-          const Vec<D> fw = (mj * (prs_i + pj / (rhoj * rhoj) + pi_ij) * F) * dx;
-          ai -= fw;
-          // Action = reaction: the solid particle gets minus the force it exerts on i.
-          if (reactions) wall_f_t_.per_thread[t][j] += mi * fw;
-          dri += mj * vdx * F;
+          if constexpr (kF) {
+            const double pj = -stress_s[j].c[0];
+            const Vec<D> fw = (mj * (prs_i + pj / (rhoj * rhoj) + pi_ij) * F) * dx;
+            ai -= fw;
+            // Action = reaction: the solid particle gets minus the force it exerts on i.
+            if (reactions) wall_f_t_.per_thread[t][j] += mi * fw;
+          }
+          if constexpr (kV) dri += mj * (vi - vs[j]).dot(dx) * F;
         }
       });
-      A[i] += ai;
-      S[3 * i] += dri;
-      S[3 * i + 1] += ddti;
-      S[3 * i + 2] = visc_i;
+      if constexpr (kF) A[i] += ai;
+      if constexpr (kV) {
+        S[3 * i] += dri;
+        S[3 * i + 1] += ddti;
+        S[3 * i + 2] = visc_i;
+      }
       });
 
   if (reactions) wall_f_t_.add_to(sim.solid_force, nt);
@@ -293,6 +318,16 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
   double* drho = drho_.data();
   double* dt_i = dt_i_.data();
   const Vec<D> gravity = sim.gravity;
+  if constexpr (!kV) {
+    // The accelerations alone.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec<D> ai = gravity;
+      for (int t = 0; t < nt; ++t) ai += acc_t_.per_thread[t][i];
+      acc[i] = ai;
+    }
+    return;
+  }
   double dt_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(min : dt_min)
   for (std::size_t i = 0; i < n; ++i) {
@@ -300,12 +335,14 @@ void WcsphModule<D>::rates_with(Simulation<D>& sim, const K& kernel, const P& pe
     double dri = 0, ddti = 0, visc_max = 0;
     for (int t = 0; t < nt; ++t) {
       const double* St = &sca_t_.per_thread[t][3 * i];
-      ai += acc_t_.per_thread[t][i];
+      if constexpr (kF) ai += acc_t_.per_thread[t][i];
       dri += St[0];
       ddti += St[1];
       visc_max = std::max(visc_max, St[2]);
     }
-    acc[i] = ai;
+    // The velocity pass alone: the force criterion on the acceleration of the last kick.
+    if constexpr (kF) acc[i] = ai;
+    else ai = acc[i];
     drho[i] = dri - (ddt ? ddt_coef * ddti : 0.0);
     // DualSPHysics' variable dt (Monaghan & Kos 1999): force and viscous/acoustic criteria.
     const double ci = eos_.sound_speed(rho[i]);
@@ -331,6 +368,18 @@ std::string WcsphModule<D>::dt_limiter() const {
 template <int D>
 void WcsphModule<D>::predict(Simulation<D>&, double dt) {
   grid_.moved(0.5 * dt, g_.vel());
+  if (dkd_) {
+    // "dkd" (core/simulation.cpp): x' = x^n + dt/2 v^n, rho' = rho^n + dt/2 Drho^n with the
+    // rate of the velocity pass at t^n; the half step's velocity, which only the viscous term
+    // of the force pass reads, is predicted with the acceleration of the last kick. rho_n_
+    // then holds rho', from which the second half drifts.
+    symplectic_predict<D>({g_.pos().data(), g_.vel().data(), nullptr, x_n_.data(), v_n_.data(),
+                           nullptr, acc_.data(), nullptr, g_.size()},
+                          dt);
+    drift_density_half(g_.rho(), dt);
+    rho_n_ = g_.rho();
+    return;
+  }
   symplectic_predict<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
@@ -338,10 +387,62 @@ void WcsphModule<D>::predict(Simulation<D>&, double dt) {
 
 template <int D>
 void WcsphModule<D>::correct(Simulation<D>&, double dt) {
+  if (dkd_) {
+    // v^{n+1} = v^n + dt a', x^{n+1} = x' + dt/2 v^{n+1}. The velocity pass at t^{n+1} reads
+    // the density extrapolated with the rate of t^n, rho' + dt/2 Drho^n (its pressures, volumes
+    // and diffusion term to O(dt^2)); finish_step replaces it.
+    symplectic_correct<D>({g_.pos().data(), g_.vel().data(), nullptr, x_n_.data(), v_n_.data(),
+                           nullptr, acc_.data(), nullptr, g_.size()},
+                          dt);
+    grid_.moved(0.5 * dt, g_.vel());
+    drift_density_half(rho_n_, dt);
+    return;
+  }
   symplectic_correct<D>({g_.pos().data(), g_.vel().data(), g_.rho().data(), x_n_.data(),
                          v_n_.data(), rho_n_.data(), acc_.data(), drho_.data(), g_.size()},
                         dt);
   grid_.moved(0.5 * dt, g_.vel());
+}
+
+// "dkd": rho^{n+1} = rho' + dt/2 Drho^{n+1}, with the rate the velocity pass has just computed.
+template <int D>
+void WcsphModule<D>::finish_step(Simulation<D>&, double dt) {
+  drift_density_half(rho_n_, dt);
+}
+
+// rho = rho0 + dt/2 Drho, the density's half drift of "dkd" (rho0: the half step's density or
+// the group's own column itself: element by element, each read before it is written).
+template <int D>
+void WcsphModule<D>::drift_density_half(const std::vector<double>& rho0, double dt) {
+  const std::size_t n = g_.size();
+  const double hdt = 0.5 * dt;
+  double* rho = g_.rho().data();
+  const double* drho = drho_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) rho[i] = rho0[i] + hdt * drho[i];
+}
+
+template <int D>
+void WcsphModule<D>::restore(const typename Module<D>::Fields& f) {
+  if (!dkd_) return;
+  const std::size_t n = g_.size();
+  auto need = [&](const char* name, int nc) -> const std::vector<double>& {
+    auto it = f.find(name);
+    if (it == f.end() || it->second.first != nc || it->second.second.size() != n * nc)
+      throw InputError(std::string("snapshot: fluid column '") + name + "' missing or malformed " +
+                       "(a run with integrator=\"dkd\" resumes from a snapshot written by one)");
+    return it->second.second;
+  };
+  const auto& a = need("acc", 3);
+  const auto& dr = need("drho", 1);
+  const auto& dt = need("dt_stable", 1);
+  dt_stable_ = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int q = 0; q < D; ++q) acc_[i][q] = a[3 * i + q];
+    drho_[i] = dr[i];
+    dt_i_[i] = dt[i];
+    dt_stable_ = std::min(dt_stable_, dt[i]);
+  }
 }
 
 template <int D>

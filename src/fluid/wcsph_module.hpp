@@ -35,9 +35,22 @@ class WcsphModule final : public Module<D> {
   std::string dt_limiter() const override;
   void predict(Simulation<D>& sim, double dt) override;
   void correct(Simulation<D>& sim, double dt) override;
+  // "dkd" (Module::supports_dkd): the force pass gives the accelerations at the half step, the
+  // velocity pass the density rate (continuity and diffusion) and the stable dt at each whole
+  // step, and the density drifts over each half step with the rate of its end.
+  bool supports_dkd() const override { return true; }
+  void velocity_rates(Simulation<D>& sim) override;
+  void finish_step(Simulation<D>& sim, double dt) override;
   void update_derived(Simulation<D>& sim) override;
   void reset_neighbours() override { grid_.invalidate(); }
-  std::vector<std::string> output_columns() const override { return {"p"}; }
+  // With "dkd", also the rates of the last velocity pass, which the next step starts from, so
+  // that a resumed run goes on exactly as the uninterrupted one.
+  std::vector<std::string> output_columns() const override {
+    std::vector<std::string> c{"p"};
+    if (dkd_) c.insert(c.end(), {"acc", "drho", "dt_stable"});
+    return c;
+  }
+  void restore(const typename Module<D>::Fields& f) override;
 
   const FluidParams& params() const { return p_; }
   const TaitEos& eos() const { return eos_; }
@@ -46,8 +59,15 @@ class WcsphModule final : public Module<D> {
   // P: Periodic or NotPeriodic (core/periodic.hpp), the pair displacement's minimum image.
   template <class K, class P>
   void extrapolate_walls(Simulation<D>& sim, const K& kernel, const P& per);
-  template <class K, class P>
+  // All: accelerations, density rate and stable dt (the symplectic scheme); Force: the
+  // accelerations and the solids' reactions only; Velocity: the density rate and the stable dt
+  // only (the two passes of "dkd").
+  enum class Pass { All, Velocity, Force };
+  template <Pass kPass, class K, class P>
   void rates_with(Simulation<D>& sim, const K& kernel, const P& per);
+  template <Pass kPass>
+  void rates_pass(Simulation<D>& sim);
+  void drift_density_half(const std::vector<double>& rho0, double dt);
 
   ParticleSet<D> g_{"fluid"};
   GroupGrid<D> grid_;
@@ -67,6 +87,7 @@ class WcsphModule final : public Module<D> {
   FluidParams p_;
   TaitEos eos_;
   double dt_stable_ = 0;
+  bool dkd_ = false;  // <execution integrator="dkd">
 
 };
 

@@ -32,9 +32,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 CASES = {
-    # A small dam break: 2D fluid with walls, probes of every kind.
+    # A small dam break: 2D fluid with walls, probes of every kind, the symplectic scheme.
     "fluid": ("dambreak2d.xml", {'dp="0.01"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"',
-                                 'tout="0.02"': 'tout="0.05"', 'radius="0.02"': 'radius="0.05"'}),
+                                 'tout="0.02"': 'tout="0.05"', 'radius="0.02"': 'radius="0.05"',
+                                 'integrator="dkd"': 'integrator="symplectic"'}),
+    # The same with the case's integrator="dkd": the fluid's rates of the last velocity pass
+    # (fluid/acc, drho, dt_stable), which the next step starts from, must resume too.
+    "fluid_dkd": ("dambreak2d.xml", {'dp="0.01"': 'dp="0.04"', 'tmax="1.5"': 'tmax="0.4"',
+                                     'tout="0.02"': 'tout="0.05"', 'radius="0.02"': 'radius="0.05"'}),
     # The granular collapse at a coarse dp, constant friction: soil state (stress, plastic strain)
     # must resume too.
     "soil": ("tcase1_granular_collapse_E084_constphi.xml",
@@ -67,10 +72,11 @@ CASES = {
 }
 # Cases also resumed from their first snapshot, which precedes any step: with "dkd" the rates
 # stored there were never computed, and the step must compute them first.
-FROM_FIRST = ("dem_dkd", "rock_skin_dkd")
+FROM_FIRST = ("dem_dkd", "rock_skin_dkd", "fluid_dkd")
 # Datasets compared in every snapshot, by case: group/field.
 FIELDS = {
     "fluid": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "id")],
+    "fluid_dkd": [f"fluid/{f}" for f in ("pos", "vel", "rho", "p", "acc", "drho", "id")],
     "soil": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "id")],
     "soil_mu_i": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "id")],
     "soil_layers": [f"soil/{f}" for f in ("pos", "vel", "rho", "stress", "eps_p", "mat", "id")],

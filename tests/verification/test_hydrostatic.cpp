@@ -1,5 +1,5 @@
 // Hydrostatic tank at rest (verification): after settling, the pressure at depth d is rho0 g d
-// within 2 % (docs/validation.md, "Hydrostatic tank"), in 2D and, at coarse dp, in 3D.
+// within 2 % (docs/validation.md, "Hydrostatic tank"), in 2D (with both integrators) and, at coarse dp, in 3D.
 // Probes are Shepard-interpolated point probes (core/interpolation.hpp).
 #include <gtest/gtest.h>
 
@@ -21,11 +21,13 @@ double tail_mean(const std::vector<double>& v, double frac) {
   return s / static_cast<double>(v.size() - n0);
 }
 
-std::string tank2d(const std::string& init, double visco) {
+// `integrator` and `cfl`: <execution integrator> and <constants cfl>.
+std::string tank2d(const std::string& init, double visco, const char* integrator = "symplectic",
+                   double cfl = 0.2) {
   char buf[2048];
   std::snprintf(buf, sizeof buf, R"(<?xml version="1.0"?>
 <talus version="1" name="hydrostatic2d" dim="2">
-  <constants dp="0.02" hdp="1.5" cfl="0.2"/>
+  <constants dp="0.02" hdp="1.5" cfl="%g"/>
   <materials>
     <fluid name="water" rho0="1000" coefsound="20" visco="%g" init="%s"/>
     <wall name="tank"/>
@@ -34,7 +36,7 @@ std::string tank2d(const std::string& init, double visco) {
     <box material="tank" min="0 0" max="1 1.2" fill="shell" layers="3" open="top"/>
     <box material="water" min="0 0" max="1 1"/>
   </geometry>
-  <execution tmax="1.5" tout="0.5"/>
+  <execution tmax="1.5" tout="0.5" integrator="%s"/>
   <probes every="0.005">
     <point name="d25" pos="0.5 0.75" vars="p"/>
     <point name="d50" pos="0.5 0.5" vars="p"/>
@@ -42,7 +44,7 @@ std::string tank2d(const std::string& init, double visco) {
     <point name="d90" pos="0.5 0.1" vars="p"/>
   </probes>
 </talus>
-)", visco, init.c_str());
+)", cfl, visco, init.c_str(), integrator);
   return buf;
 }
 
@@ -101,6 +103,20 @@ TEST(Hydrostatic, SettlesFromRest2D) {
   test::ScratchDir dir;
   test::gencase_and_run(tank2d("rest", 0.1), dir.str());
   check_pressures(dir.str(), kProbes2D, 0.2, 0.02, false, "2D from rest");
+}
+
+// The same two with integrator="dkd" at the dam break's CFL 0.8 (xml_cases/dambreak2d.xml): the
+// leapfrog neither drifts from the hydrostatic state nor keeps the acoustic ringing alive.
+TEST(Hydrostatic, StaysHydrostatic2DDkd) {
+  test::ScratchDir dir;
+  test::gencase_and_run(tank2d("hydrostatic", 0.01, "dkd", 0.8), dir.str());
+  check_pressures(dir.str(), kProbes2D, 0.2, 0.02, true, "2D hydrostatic start, dkd");
+}
+
+TEST(Hydrostatic, SettlesFromRest2DDkd) {
+  test::ScratchDir dir;
+  test::gencase_and_run(tank2d("rest", 0.1, "dkd", 0.8), dir.str());
+  check_pressures(dir.str(), kProbes2D, 0.2, 0.02, false, "2D from rest, dkd");
 }
 
 // 3D runs through the same code path (dimension is a template parameter): a coarse tank.
