@@ -13,8 +13,15 @@
 namespace talus {
 
 namespace {
+// Before any other HDF5 call: errors are reported by the callers, not printed by HDF5, and the
+// library does not clean up at exit. Every file Talus writes is flushed and closed explicitly
+// (H5File::close); a file whose write failed on a full disk may fail to close, and HDF5's own
+// clean-up at exit would then crash on it.
 struct Quiet {
-  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Quiet() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const Quiet quiet_hdf5;
 
