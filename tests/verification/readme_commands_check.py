@@ -30,7 +30,7 @@ TIMEOUT_S = 180
 LONG = {
     "./tools/setup.sh && ./tools/run_case.sh slope45_earth_rock": "the main job, about 3 min",
     "./tools/setup.sh --tests && ./tools/test.sh": "the test suite itself",
-    "./tools/run_case.sh dambreak2d": "3-6 min",
+    "./tools/run_case.sh dambreak2d": "2-3 min",
     "./tools/run_case.sh tcase1_granular_collapse": "about 5 min",
     "python3 -m talus_tools.tcases.tcase1 out/tcase1_granular_collapse --png out/tcase1.png":
         "needs the 5-minute T-Case 1 run before it",
