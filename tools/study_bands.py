@@ -15,8 +15,8 @@ table's time against the slope angle:
   placements above it.
 With --series (tables of tools/study_measures.py --series), also Fig. 7: the material P1's R
 against time, one panel per angle of --angles, each scheme and dp, the grid runs as lines and
-the random placements as their mean (dotted) in a band from the least to the largest at each
-sample time. Rows of another coupling than --coupling are left out (the rock-free runs, coupling "none",
+the random placements as their mean (dotted, with the dp's marker) in a band from the least to
+the largest at each sample time. Rows of another coupling than --coupling are left out (the rock-free runs, coupling "none",
 are always kept), so that one figure holds one coupling. Prints the plotted values as a
 markdown table: scheme, angle, dp, placement, n, mean, sd, min, max. Errors print one line to
 stderr and exit 1. numpy and matplotlib.
@@ -93,7 +93,10 @@ def fig7(plt, rows, angles, out, title):
             hi = [max(col) for col in zip(*vals)]
             mean = [sum(col) / len(col) for col in zip(*vals)]
             ax.fill_between(times, lo, hi, color=c, alpha=0.18, lw=0)
-            ax.plot(times, mean, ":", c=c, lw=1.4, label=f"{name}, {len(vals)} random placements: mean and range")
+            # The random means share the dotted line; the dp's marker on it tells them apart.
+            n = len(vals)
+            ax.plot(times, mean, ":", c=c, lw=1.4, marker=MARKER.get(round(dp, 6), "^"), markevery=10, mfc="none",
+                    ms=4, label=f"{name}, {n} random placement{'s' if n > 1 else ''}: mean and range")
         ax.set_title(f"P1 (slope top), {angle:g} deg")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("R (m)")
