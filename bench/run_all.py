@@ -15,7 +15,9 @@ OUT/bench_table.md:
 
 --old OLD_TALUS alternates every run with the same run of another binary (a build of an earlier
 commit) and adds a table of the ratio of their median wall times, new / old, per case and
-thread count: the speed check of a change. --threads picks the thread counts (default 1,2).
+thread count: the speed check of a change. A binary built before the fluid took part in
+integrator="dkd" cannot run the dam break as it ships (dkd at CFL 0.8); bench/integrator_speed.py
+--cases dambreak compares across that change. --threads picks the thread counts (default 1,2).
 
 Default lengths (about 6 minutes per repeat on 2 cores): the dam break (dp 0.01 m) to 0.05 s,
 T-Case 1 at E = 0.84 MPa and dp 2 mm to 0.3 s, the slope (dp 0.1 m) to 0.5 s. --full runs
