@@ -18,6 +18,7 @@ talus_gtest(unit_tests unit
   unit/test_kernel.cpp
   unit/test_eos.cpp
   unit/test_cell_grid.cpp
+  unit/test_snapshot_field.cpp
   unit/test_periodic_grid.cpp
   unit/test_integrator.cpp
   unit/test_case_reader.cpp

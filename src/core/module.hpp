@@ -10,12 +10,30 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "core/particle_set.hpp"
 
 namespace talus {
 
 template <int D>
 class Simulation;
+
+// A snapshot's fields as a module gets them back: name -> (components per row, the values row
+// after row).
+using SnapshotFields = std::map<std::string, std::pair<int, std::vector<double>>>;
+constexpr std::size_t kAnyRows = std::numeric_limits<std::size_t>::max();
+
+// The field `name` of `f` with `nc` components per row and `rows` rows (kAnyRows: any number),
+// or an InputError "snapshot: <what> '<name>' missing or malformed".
+inline const std::vector<double>& snapshot_field(const SnapshotFields& f, const std::string& what,
+                                                 const std::string& name, int nc, std::size_t rows) {
+  const auto it = f.find(name);
+  const bool ok = it != f.end() && it->second.first == nc &&
+                  (rows == kAnyRows ? it->second.second.size() % nc == 0
+                                    : it->second.second.size() == rows * nc);
+  if (!ok) throw InputError("snapshot: " + what + " '" + name + "' missing or malformed");
+  return it->second.second;
+}
 
 template <int D>
 class Module {
@@ -67,7 +85,7 @@ class Module {
   virtual std::vector<std::string> output_columns() const { return {}; }
   // After the core columns of group() were loaded from a snapshot (talus run --resume): restore
   // the module's own state from the snapshot's fields (name -> components per particle, flat).
-  using Fields = std::map<std::string, std::pair<int, std::vector<double>>>;
+  using Fields = SnapshotFields;
   virtual void restore(const Fields&) {}
   // State that is not a particle group (a rigid body's centre, orientation, velocities): the
   // driver writes it to every snapshot under /<state_name()>/ (each field a rows x ncomp

@@ -427,11 +427,7 @@ void WcsphModule<D>::restore(const typename Module<D>::Fields& f) {
   if (!dkd_) return;
   const std::size_t n = g_.size();
   auto need = [&](const char* name, int nc) -> const std::vector<double>& {
-    auto it = f.find(name);
-    if (it == f.end() || it->second.first != nc || it->second.second.size() != n * nc)
-      throw InputError(std::string("snapshot: fluid column '") + name + "' missing or malformed " +
-                       "(a run with integrator=\"dkd\" resumes from a snapshot written by one)");
-    return it->second.second;
+    return snapshot_field(f, "fluid column", name, nc, n);
   };
   const auto& a = need("acc", 3);
   const auto& dr = need("drho", 1);

@@ -397,10 +397,7 @@ void BodiesModule<D>::restore_state(Simulation<D>& sim, const typename Module<D>
   const std::size_t nb = body_.size();
   constexpr int na = D == 2 ? 1 : 3;
   auto need = [&](const char* key, int nc) -> const std::vector<double>& {
-    auto it = f.find(key);
-    if (it == f.end() || it->second.first != nc || it->second.second.size() != nb * nc)
-      throw InputError(std::string("snapshot: body state '") + key + "' missing or malformed");
-    return it->second.second;
+    return snapshot_field(f, "body state", key, nc, nb);
   };
   const auto &x = need("x", 3), &v = need("v", 3), &q = need("orientation", D == 2 ? 1 : 4);
   const auto &w = need("omega", na), &fo = need("force", 3), &to = need("torque", na);
@@ -428,10 +425,7 @@ void BodiesModule<D>::restore_state(Simulation<D>& sim, const typename Module<D>
     }
   }
   auto rows = [&](const char* key, int nc) -> const std::vector<double>& {
-    auto it = f.find(key);
-    if (it == f.end() || it->second.first != nc || it->second.second.size() % nc)
-      throw InputError(std::string("snapshot: contact state '") + key + "' missing or malformed");
-    return it->second.second;
+    return snapshot_field(f, "contact state", key, nc, kAnyRows);
   };
   const auto &pair = rows("contact_pair", 2), &ref = rows("contact_ref_normal", 3), &xi = rows("contact_xi", 3);
   const std::size_t nc = pair.size() / 2;

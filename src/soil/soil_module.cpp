@@ -118,17 +118,11 @@ typename Module<D>::Fields SoilModule<D>::state() const {
 
 template <int D>
 void SoilModule<D>::restore_state(Simulation<D>&, const typename Module<D>::Fields& f) {
-  auto need = [&](const char* key, int nc, std::size_t rows) -> const std::vector<double>& {
-    auto it = f.find(key);
-    if (it == f.end() || it->second.first != nc || it->second.second.size() != rows * nc)
-      throw InputError(std::string("snapshot: soil skin state '") + key + "' missing or malformed");
-    return it->second.second;
-  };
   for (auto [key, to] : {std::pair{"skin", &skin_}, std::pair{"skin_n", &skin_n_}, std::pair{"dskin", &dskin_}}) {
-    const std::vector<double>& v = need(key, 6, to->size());
+    const std::vector<double>& v = snapshot_field(f, "soil skin state", key, 6, to->size());
     for (std::size_t k = 0; k < to->size(); ++k) std::copy(&v[6 * k], &v[6 * k] + 6, (*to)[k].c.begin());
   }
-  skin_ready_ = need("ready", 1, 1)[0] != 0;
+  skin_ready_ = snapshot_field(f, "soil skin state", "ready", 1, 1)[0] != 0;
 }
 
 template <int D>
@@ -932,10 +926,7 @@ void SoilModule<D>::restore(const typename Module<D>::Fields& f) {
   // The material column is the group's own (mat); lmat_ is derived from it.
   for (std::size_t i = 0; i < n; ++i) lmat_[i] = local_of_mat_[g_.mat()[i]];
   auto need = [&](const char* name, int nc) -> const std::vector<double>& {
-    auto it = f.find(name);
-    if (it == f.end() || it->second.first != nc || it->second.second.size() != n * nc)
-      throw InputError(std::string("snapshot: soil column '") + name + "' missing or malformed");
-    return it->second.second;
+    return snapshot_field(f, "soil column", name, nc, n);
   };
   const auto& s = need("stress", 6);
   const auto& e = need("eps_p", 1);
